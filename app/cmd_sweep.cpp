@@ -1,0 +1,103 @@
+// `bouncekit sweep`: the reduced model over a St_t x h_min grid, with the
+// paper's Fig. 19/20 and Fig. 23 plots; `bouncekit bench`: its throughput.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "bouncekit/error.hpp"
+#include "bouncekit/progress.hpp"
+#include "bouncekit/reduced/output.hpp"
+#include "bouncekit/reduced/brenner.hpp"
+#include "bouncekit/reduced/sweep.hpp"
+#include "bouncekit/verify/figures.hpp"
+#include "commands.hpp"
+
+namespace bouncekit::app {
+using namespace bouncekit::reduced;
+
+namespace {
+struct SweepOptions {
+  std::string St = "10:1000:20log", hmin = "1e-5:1e-2:7log", csv, plot_dir, added_mass = "fit";
+  double rho_ratio = NAN, edc = NAN, h0 = 20.0;
+  int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+};
+
+SphereWallParams base_params(const SweepOptions& o) {
+  SphereWallParams p;
+  p.St_t = 1.0;  // replaced per run
+  p.h_min = 1e-3;
+  p.rho_ratio = o.rho_ratio;
+  p.e_dc = o.edc;
+  p.h0 = o.h0;
+  p.added_mass.model = parse_added_mass(o.added_mass);
+  return p;
+}
+}  // namespace
+
+Runner add_sweep(CLI::App& app, const std::string& command_line) {
+  auto o = std::make_shared<SweepOptions>();
+  auto* cmd = app.add_subcommand("sweep", "run the reduced model over a St_t x h_min grid (CSV + Fig. 19/20/23 plots)");
+  cmd->add_option("--St", o->St, "St_t values: lo:hi:Nlog | lo:hi:Nlin | a,b,c")->capture_default_str();
+  cmd->add_option("--hmin", o->hmin, "h_min/a values, same forms")->capture_default_str();
+  cmd->add_option("--rho-ratio", o->rho_ratio, "density ratio rho_p/rho_f, > 1")->required();
+  cmd->add_option("--edc", o->edc, "dry coefficient of restitution, [0, 1]")->required();
+  cmd->add_option("--h0", o->h0, "initial gap / a")->capture_default_str();
+  cmd->add_option("--added-mass", o->added_mass, "fit | milne-thomson | constant")
+      ->check(CLI::IsMember({"fit", "milne-thomson", "constant"}))->capture_default_str();
+  cmd->add_option("--csv", o->csv, "output CSV, one row per run")->required();
+  cmd->add_option("--plot-dir", o->plot_dir, "write the figures (PNG + .dat + .gp) here");
+  cmd->add_option("--jobs", o->jobs, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+  return [o, command_line] {
+    const auto St = parse_range(o->St, "--St");
+    const auto hmin = parse_range(o->hmin, "--hmin");
+    const SphereWallParams base = base_params(*o);
+    Progress progress("sweep", St.size() * hmin.size());
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto rows = run_sweep(St, hmin, base, o->jobs, [&](std::size_t d) { progress.update(d); });
+    progress.finish();
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_sweep_csv(o->csv, rows, base, command_line);
+    std::fprintf(stderr, "sweep: %zu runs in %.2f s (%.0f runs/s, %d threads) -> %s\n", rows.size(), secs,
+                 double(rows.size()) / secs, o->jobs, o->csv.c_str());
+    if (!o->plot_dir.empty()) {
+      for (const auto& fig : verify::sweep_figures(rows, base, o->plot_dir))
+        std::fprintf(stderr, "sweep: %s %s\n", fig.png.c_str(), fig.made ? "" : ("(" + fig.message + ")").c_str());
+    }
+    return 0;
+  };
+}
+
+Runner add_bench(CLI::App& app) {
+  auto jobs = std::make_shared<int>(int(std::max(1u, std::thread::hardware_concurrency())));
+  auto n = std::make_shared<int>(100);
+  auto* cmd = app.add_subcommand("bench", "benchmark: runs per second of a 10^4-run reduced-model sweep");
+  cmd->add_option("--jobs", *jobs, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+  cmd->add_option("--n", *n, "grid is n x n runs (St_t 10..1000 x h_min 1e-5..1e-2)")
+      ->check(CLI::Range(2, 1000))->capture_default_str();
+  return [jobs, n] {
+    SphereWallParams base;
+    base.rho_ratio = 8.342;
+    base.e_dc = 0.97;
+    base.St_t = 1.0;
+    base.h_min = 1e-3;
+    const auto St = parse_range("10:1000:" + std::to_string(*n) + "log", "--St");
+    const auto hmin = parse_range("1e-5:1e-2:" + std::to_string(*n) + "log", "--hmin");
+    const auto t_table = std::chrono::steady_clock::now();
+    (void)BrennerTable::instance();
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto rows = run_sweep(St, hmin, base, *jobs);
+    const auto t1 = std::chrono::steady_clock::now();
+    long steps = 0;
+    for (const auto& r : rows) steps += r.steps;
+    const double secs = std::chrono::duration<double>(t1 - t0).count();
+    std::printf("bench sweep: %zu runs, %d threads, %.3f s, %.0f runs/s, %.1f CVODE steps/run, %.2f us/step/thread "
+                "(Brenner table built in %.3f s)\n",
+                rows.size(), *jobs, secs, double(rows.size()) / secs, double(steps) / double(rows.size()),
+                1e6 * secs * *jobs / double(steps), std::chrono::duration<double>(t0 - t_table).count());
+    return 0;
+  };
+}
+
+}  // namespace bouncekit::app

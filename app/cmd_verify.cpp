@@ -1,0 +1,75 @@
+// `bouncekit verify` and `bouncekit report`.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "bouncekit/verify/check.hpp"
+#include "bouncekit/verify/report.hpp"
+#include "bouncekit/version.hpp"
+#include "commands.hpp"
+
+namespace bouncekit::app {
+
+namespace {
+int default_jobs() { return int(std::max(1u, std::thread::hardware_concurrency())); }
+
+void print_results(const std::vector<verify::CheckResult>& results) {
+  for (const auto& r : results) {
+    std::printf("== %s: %s  [%s, %.2f s]\n", r.name.c_str(), r.title.c_str(), r.pass() ? "PASS" : "FAIL", r.seconds);
+    for (const auto& m : r.items) {
+      const bool info = m.compare == verify::Compare::report;
+      std::printf("   %-4s %-46s measured %-13.7g", info ? "info" : (m.pass() ? "PASS" : "FAIL"), m.name.c_str(),
+                  m.measured);
+      if (!info) std::printf(" expected %-13.7g %s", m.expected, m.criterion().c_str());
+      std::printf("\n");
+      if (!m.note.empty()) std::printf("        %s\n", m.note.c_str());
+    }
+    for (const auto& n : r.notes) std::printf("   note: %s\n", n.c_str());
+  }
+}
+}  // namespace
+
+Runner add_verify(CLI::App& app) {
+  auto names = std::make_shared<std::vector<std::string>>();
+  auto json = std::make_shared<bool>(false);
+  auto jobs = std::make_shared<int>(default_jobs());
+  auto* cmd = app.add_subcommand("verify", "cross-checks against theory and reference data (PASS/FAIL)");
+  cmd->add_option("names", *names, "checks to run (default all): brenner added-mass roughness-log legendre");
+  cmd->add_flag("--json", *json, "print the results as JSON");
+  cmd->add_option("--jobs", *jobs, "worker threads")->check(CLI::Range(1, 256));
+  return [names, json, jobs] {
+    verify::CheckContext ctx;
+    ctx.data_dir = verify::default_data_dir();
+    ctx.jobs = *jobs;
+    const auto results = verify::run_checks(*names, ctx);
+    bool ok = true;
+    for (const auto& r : results) ok = ok && r.pass();
+    if (*json) {
+      nlohmann::json j{{"code_version", version_string()}, {"all_pass", ok}, {"checks", nlohmann::json::array()}};
+      for (const auto& r : results) j["checks"].push_back(r.to_json());
+      std::cout << j.dump(2) << "\n";
+    } else {
+      print_results(results);
+      std::printf("%s: %zu check(s)\n", ok ? "ALL PASS" : "SOME FAILED", results.size());
+    }
+    return ok ? 0 : 1;
+  };
+}
+
+Runner add_report(CLI::App& app) {
+  auto o = std::make_shared<verify::ReportOptions>();
+  o->jobs = default_jobs();
+  auto* cmd = app.add_subcommand("report", "validation report: every check, the sweep figures, versions (index.md/html)");
+  cmd->add_option("--out", o->out, "output directory")->required();
+  cmd->add_flag("--full", o->full, "paper-resolution sweeps (slower)");
+  cmd->add_option("--jobs", o->jobs, "worker threads")->check(CLI::Range(1, 256));
+  return [o] {
+    const bool ok = verify::write_report(*o);
+    std::printf("report: %s/index.html and index.md written; %s\n", o->out.c_str(),
+                ok ? "every check passed" : "SOME CHECKS FAILED");
+    return ok ? 0 : 1;
+  };
+}
+
+}  // namespace bouncekit::app

@@ -1,0 +1,67 @@
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+#include "bouncekit/cfd/cfd.hpp"
+#include "bouncekit/error.hpp"
+#include "bouncekit/reduced/gsl.hpp"
+#include "bouncekit/version.hpp"
+#include "commands.hpp"
+
+namespace bouncekit::app {
+
+Runner add_cfd(CLI::App& app) {
+  auto* cmd = app.add_subcommand("cfd", "particle-resolved DLM/SIMPLE simulation (not yet implemented)");
+  auto file = std::make_shared<std::string>();
+  cmd->add_option("case", *file, "case file (TOML)");
+  return [] {
+    std::cerr << "bouncekit cfd: " << cfd::status() << "\n";
+    return 1;
+  };
+}
+
+int run(int argc, char** argv) {
+  gsl::init();
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+
+  CLI::App app("bouncekit: particles colliding with walls in a viscous fluid — reduced models, CFD, verification");
+  app.set_version_flag("--version", std::string("bouncekit ") + version_string());
+  app.require_subcommand(1);
+  std::vector<std::pair<std::string, Runner>> runners{
+      {"reduced", add_reduced(app)}, {"brenner", add_brenner(app)},
+      {"sweep", add_sweep(app, command_line)}, {"verify", add_verify(app)},
+      {"report", add_report(app)}, {"bench", add_bench(app)}, {"cfd", add_cfd(app)}};
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "bouncekit: error: " << e.what() << "\n(run 'bouncekit --help' or 'bouncekit SUBCOMMAND --help')\n";
+    return 2;
+  }
+  try {
+    for (auto& [name, runner] : runners)
+      if (app.got_subcommand(name)) return runner();
+  } catch (const InputError& e) {
+    std::cerr << "bouncekit: error: " << e.what() << "\n";
+    return 2;
+  } catch (const NumericalError& e) {
+    std::cerr << "bouncekit: numerical failure: " << e.what() << "\n";
+    return 3;
+  } catch (const IoError& e) {
+    std::cerr << "bouncekit: output error: " << e.what() << "\n";
+    return 4;
+  } catch (const std::exception& e) {
+    std::cerr << "bouncekit: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}
+
+}  // namespace bouncekit::app

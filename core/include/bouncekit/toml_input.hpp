@@ -1,0 +1,46 @@
+#pragma once
+// Case-file reading: every error names file:line:column and the key, and gives
+// the accepted range. Unknown keys are errors too (a typo must not be ignored).
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace bouncekit {
+
+// Parses a TOML file. Throws InputError for a missing file, for bytes that
+// toml++ 3.3 mishandles (>= 0x80, control characters), and for syntax errors.
+toml::table load_toml_file(const std::filesystem::path& path);
+
+// A view on one table of a case file that remembers which keys were read.
+class TomlReader {
+ public:
+  TomlReader(const toml::table& table, std::filesystem::path file, std::string prefix = "");
+
+  // A real number in [lo, hi]. Integers are accepted. Missing -> InputError
+  // (required) or the default.
+  double real(const std::string& key, double lo, double hi);
+  double real(const std::string& key, double lo, double hi, double fallback);
+  long long integer(const std::string& key, long long lo, long long hi, long long fallback);
+  std::string choice(const std::string& key, const std::vector<std::string>& allowed,
+                     std::optional<std::string> fallback = std::nullopt);
+  bool has(const std::string& key) const;
+
+  // Throws InputError naming the first key that was never read.
+  void reject_unknown_keys() const;
+
+  // "file:line:col: key 'name'" for messages.
+  std::string where(const std::string& key) const;
+
+ private:
+  const toml::node* lookup(const std::string& key) const;
+  const toml::table& table_;
+  std::filesystem::path file_;
+  std::string prefix_;
+  mutable std::set<std::string> used_;
+};
+
+}  // namespace bouncekit

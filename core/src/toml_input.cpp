@@ -1,0 +1,124 @@
+#include "bouncekit/toml_input.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "bouncekit/error.hpp"
+
+namespace bouncekit {
+namespace fs = std::filesystem;
+
+namespace {
+std::string position(const fs::path& file, const toml::source_region& src) {
+  std::ostringstream s;
+  s << file.string();
+  if (src.begin.line > 0) s << ':' << src.begin.line << ':' << src.begin.column;
+  return s.str();
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+toml::table load_toml_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open case file (missing or unreadable)");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+
+  // toml++ 3.3 has undefined behaviour on some non-ASCII and control bytes
+  // (upstream #190, #295); refuse them before the parser sees them.
+  unsigned line = 1, col = 1;
+  for (unsigned char c : text) {
+    const bool control = c < 0x20 && c != '\t' && c != '\n' && c != '\r';
+    if (c >= 0x80 || control || c == 0x7f) {
+      std::ostringstream s;
+      s << path.string() << ':' << line << ':' << col << ": byte 0x" << std::hex << int(c)
+        << " not accepted (case files are plain ASCII: no control characters, no non-ASCII bytes)";
+      throw InputError(s.str());
+    }
+    if (c == '\n') { ++line; col = 1; } else { ++col; }
+  }
+  try {
+    return toml::parse(text, path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(position(path, e.source()) + ": malformed TOML: " + std::string(e.description()));
+  }
+}
+
+TomlReader::TomlReader(const toml::table& table, fs::path file, std::string prefix)
+    : table_(table), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+const toml::node* TomlReader::lookup(const std::string& key) const {
+  used_.insert(key);
+  return table_.get(key);
+}
+
+bool TomlReader::has(const std::string& key) const { return table_.contains(key); }
+
+std::string TomlReader::where(const std::string& key) const {
+  const toml::node* n = table_.get(key);
+  const std::string pos = n ? position(file_, n->source()) : file_.string();
+  return pos + ": key '" + prefix_ + key + "'";
+}
+
+double TomlReader::real(const std::string& key, double lo, double hi) {
+  const toml::node* n = lookup(key);
+  if (!n) throw InputError(file_.string() + ": missing required key '" + prefix_ + key + "' (accepted range [" +
+                           fmt(lo) + ", " + fmt(hi) + "])");
+  double v;
+  if (auto d = n->value_exact<double>()) v = *d;
+  else if (auto i = n->value_exact<int64_t>()) v = double(*i);
+  else throw InputError(where(key) + ": expected a number");
+  if (!std::isfinite(v) || v < lo || v > hi)
+    throw InputError(where(key) + ": value " + fmt(v) + " outside accepted range [" + fmt(lo) + ", " + fmt(hi) + "]");
+  return v;
+}
+
+double TomlReader::real(const std::string& key, double lo, double hi, double fallback) {
+  if (!has(key)) { used_.insert(key); return fallback; }
+  return real(key, lo, hi);
+}
+
+long long TomlReader::integer(const std::string& key, long long lo, long long hi, long long fallback) {
+  const toml::node* n = lookup(key);
+  if (!n) return fallback;
+  auto i = n->value_exact<int64_t>();
+  if (!i) throw InputError(where(key) + ": expected an integer");
+  if (*i < lo || *i > hi)
+    throw InputError(where(key) + ": value " + std::to_string(*i) + " outside accepted range [" + std::to_string(lo) +
+                     ", " + std::to_string(hi) + "]");
+  return *i;
+}
+
+std::string TomlReader::choice(const std::string& key, const std::vector<std::string>& allowed,
+                               std::optional<std::string> fallback) {
+  const toml::node* n = lookup(key);
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+  if (!n) {
+    if (fallback) return *fallback;
+    throw InputError(file_.string() + ": missing required key '" + prefix_ + key + "' (one of " + list + ")");
+  }
+  auto s = n->value_exact<std::string>();
+  if (!s) throw InputError(where(key) + ": expected a string, one of " + list);
+  for (const auto& a : allowed)
+    if (*s == a) return *s;
+  throw InputError(where(key) + ": \"" + *s + "\" is not one of " + list);
+}
+
+void TomlReader::reject_unknown_keys() const {
+  for (const auto& [k, node] : table_) {
+    const std::string key(k.str());
+    if (!used_.count(key))
+      throw InputError(position(file_, node.source()) + ": unknown key '" + prefix_ + key + "'");
+  }
+}
+
+}  // namespace bouncekit

@@ -1,0 +1,15 @@
+# reduced: ODE models of a sphere approaching a wall (paper §5.3).
+add_library(bouncekit_reduced
+  src/gsl.cpp
+  src/cvode.cpp
+  src/brenner.cpp
+  src/added_mass.cpp
+  src/sphere_wall.cpp
+  src/dimensional.cpp
+  src/sweep.cpp
+  src/output.cpp)
+target_include_directories(bouncekit_reduced PUBLIC include)
+target_link_libraries(bouncekit_reduced
+  PUBLIC bouncekit_core GSL::gsl
+  PRIVATE bouncekit_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense Threads::Threads)

@@ -1,0 +1,75 @@
+#pragma once
+// Reduced Re << 1 model of a sphere settling onto a plane wall and bouncing
+// (paper §5.3, eqs 5.1-5.6).
+//
+//   (m_p + C_M(h) m_f) dU/dt = -(m_p - m_f) g - 6 pi mu a lambda(h) U      (eq 5.5, no history force)
+//
+// h is the gap between sphere surface and wall and U = dh/dt. Lengths are in
+// units of a, velocities in the Stokes terminal velocity V_t = 2 (rho_p - rho_f) g a^2/(9 mu)
+// and time in a/V_t. With St_t = rho_p V_t 2a/(9 mu):
+//
+//   dh/dt = U,   dU/dt = -(1 + lambda(h) U) / (St_t (1 + C_M(h) rho_f/rho_p)).
+//
+// lambda is Brenner's series (eq 5.6) and C_M one of the added-mass forms.
+// Contact is the root h = h_min; there U+ = -e_dc U- (the dry restitution of
+// the roughness asperities) and the integration restarts.
+//
+// Per approach: V_inf = max |U| (located exactly, as a root of dU/dt),
+// V_impact = |U(t_c-)|, eps = U(t_c+)/V_inf (Legendre's global coefficient,
+// eq 5.1), St = rho_p V_inf d/(9 mu) = St_t V_inf and St* = (rho_p + rho_f/2)
+// V_inf d/(9 mu) (eq 5.2). A particle whose rebound apex stays within h_min of
+// the contact height cannot clear its own roughness: it rests at h_min, eps = 0.
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "bouncekit/reduced/added_mass.hpp"
+
+namespace bouncekit::reduced {
+
+struct SphereWallParams {
+  double St_t = 0.0;       // terminal-velocity Stokes number, > 0
+  double rho_ratio = 0.0;  // rho_p / rho_f, > 1 (the sphere sinks)
+  double h_min = 0.0;      // contact gap / a, in (0, h0)
+  double e_dc = 0.0;       // dry coefficient of restitution, [0, 1]
+  double h0 = 20.0;        // initial gap / a
+  std::optional<double> U0;  // initial dh/dt / V_t; default -1/lambda(h0), the local terminal velocity
+  AddedMass added_mass{};
+  int bounces = 1;
+  // Camera interval (units of a/V_t) for e_dt = U(t_c + dt)/|U(t_c - dt)|; NaN: not computed.
+  double camera_dt = std::numeric_limits<double>::quiet_NaN();
+  double rtol = 1e-10;
+  bool record_trajectory = false;
+
+  void validate() const;  // throws InputError naming the parameter and its accepted range
+  double initial_velocity() const;
+};
+
+struct Bounce {
+  double V_inf = 0.0, V_impact = 0.0, V_rebound = 0.0;
+  double eps = 0.0, eps_over_edc = 0.0;
+  double St = 0.0, St_star = 0.0;
+  double t_contact = 0.0;
+  double t_apex = NAN, h_apex = NAN;  // rebound apex (gap / a); NaN if not reached
+  double e_camera = NAN;              // U(t_c + dt)/|U(t_c - dt)|, NaN if not computed
+  bool rebound = true;                // false: the particle rests at h_min
+};
+
+struct TrajectoryPoint {
+  double t, h, U, dUdt;
+};
+
+struct SphereWallResult {
+  std::vector<Bounce> bounces;
+  bool at_rest = false;  // the last approach ended at rest on the roughness
+  std::vector<TrajectoryPoint> trajectory;  // every internal step, if recorded
+  long steps = 0, rhs_evals = 0;
+};
+
+// The model's right-hand side, shared with the tests: returns dU/dt.
+double sphere_wall_acceleration(const SphereWallParams& p, double h, double U);
+
+SphereWallResult simulate(const SphereWallParams& p);
+
+}  // namespace bouncekit::reduced

@@ -1,0 +1,140 @@
+#include "bouncekit/reduced/output.hpp"
+
+#include <cstdio>
+
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/version.hpp"
+
+namespace bouncekit::reduced {
+using nlohmann::json;
+
+namespace {
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+std::string g17(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+}  // namespace
+
+json to_json(const SphereWallParams& p) {
+  return {{"St_t", p.St_t},
+          {"rho_ratio", p.rho_ratio},
+          {"h_min", p.h_min},
+          {"e_dc", p.e_dc},
+          {"h0", p.h0},
+          {"U0", p.initial_velocity()},
+          {"added_mass", to_string(p.added_mass.model)},
+          {"bounces", p.bounces},
+          {"rtol", p.rtol}};
+}
+
+json to_json(const Bounce& b) {
+  return {{"V_inf", b.V_inf},
+          {"V_impact", b.V_impact},
+          {"V_rebound", b.V_rebound},
+          {"eps", b.eps},
+          {"eps_over_edc", b.eps_over_edc},
+          {"St", b.St},
+          {"St_star", b.St_star},
+          {"t_contact", b.t_contact},
+          {"t_apex", number_or_null(b.t_apex)},
+          {"h_apex", number_or_null(b.h_apex)},
+          {"rebound", b.rebound}};
+}
+
+json result_json(const SphereWallParams& p, const SphereWallResult& r) {
+  json j;
+  j["code_version"] = version_string();
+  j["mode"] = "nondimensional";
+  j["units"] = "lengths / a, velocities / V_t, time / (a / V_t)";
+  j["parameters"] = to_json(p);
+  j["St_t"] = p.St_t;
+  const json first = to_json(r.bounces.front());  // a named object: items() must not outlive it
+  for (auto& [k, v] : first.items()) j[k] = v;
+  j["at_rest"] = r.at_rest;
+  j["bounces"] = json::array();
+  for (const auto& x : r.bounces) j["bounces"].push_back(to_json(x));
+  j["cvode_steps"] = r.steps;
+  return j;
+}
+
+json result_json(const DimensionalCase& c, const SphereWallParams& p, const SphereWallResult& r) {
+  const auto u = labels(c.units);
+  const double a = c.radius(), Vt = c.terminal_velocity(), T = c.time_scale();
+  json j;
+  j["code_version"] = version_string();
+  j["mode"] = "dimensional";
+  j["case_file"] = c.file.string();
+  j["units"] = {{"system", c.units == Units::SI ? "SI" : "CGS"}, {"length", u.length},
+                {"velocity", u.velocity}, {"time", u.time}};
+  j["parameters"] = {{"rho_p", c.rho_p}, {"rho_f", c.rho_f}, {"mu", c.mu}, {"d", c.d}, {"g", c.g},
+                     {"h0", c.h0}, {"U0", c.U0}, {"h_min", c.h_min}, {"e_dc", c.e_dc},
+                     {"camera_dt", c.camera_dt}, {"added_mass", to_string(c.added_mass)},
+                     {"bounces", c.bounces}};
+  j["V_t"] = Vt;
+  j["St_t"] = p.St_t;
+  auto dim = [&](const Bounce& b) {
+    json o = to_json(b);
+    o["V_inf"] = b.V_inf * Vt;
+    o["V_impact"] = b.V_impact * Vt;
+    o["V_rebound"] = b.V_rebound * Vt;
+    o["t_contact"] = b.t_contact * T;
+    o["t_apex"] = number_or_null(b.t_apex * T);
+    o["h_apex"] = number_or_null(b.h_apex * a);
+    o["e_camera"] = number_or_null(b.e_camera);
+    o["Re"] = c.rho_f * b.V_inf * Vt * c.d / c.mu;
+    return o;
+  };
+  const json first = dim(r.bounces.front());
+  for (auto& [k, v] : first.items()) j[k] = v;
+  j["at_rest"] = r.at_rest;
+  j["bounces"] = json::array();
+  for (const auto& x : r.bounces) j["bounces"].push_back(dim(x));
+  j["nondimensional"] = result_json(p, r);
+  j["nondimensional"].erase("code_version");
+  return j;
+}
+
+void write_trajectory_csv(const std::filesystem::path& file, const SphereWallResult& r, const std::string& header,
+                          double st, double sh, double sU) {
+  AtomicFile f(file);
+  auto& o = f.stream();
+  o << "# bouncekit " << version_string() << "\n";
+  o << header;
+  o << "t,h,U,dUdt\n";
+  for (const auto& p : r.trajectory)
+    o << g17(p.t * st) << ',' << g17(p.h * sh) << ',' << g17(p.U * sU) << ',' << g17(p.dUdt * sU / st) << '\n';
+  f.commit();
+}
+
+const std::vector<std::string>& sweep_columns() {
+  static const std::vector<std::string> c{"St_t",   "h_min", "rho_ratio", "e_dc",     "V_inf", "V_impact",
+                                          "eps",    "eps_over_edc", "St", "St_star", "t_contact", "h_apex",
+                                          "rebound", "steps"};
+  return c;
+}
+
+void write_sweep_csv(const std::filesystem::path& file, const std::vector<SweepRow>& rows,
+                     const SphereWallParams& base, const std::string& command_line) {
+  AtomicFile f(file);
+  auto& o = f.stream();
+  o << "# bouncekit " << version_string() << " reduced sphere-wall sweep (paper eqs 5.1-5.6)\n";
+  o << "# command: " << command_line << "\n";
+  o << "# parameters: " << to_json(base).dump() << "\n";
+  o << "# units: lengths / a, velocities / V_t, time / (a/V_t); St_t = rho_p V_t d/(9 mu)\n";
+  for (std::size_t i = 0; i < sweep_columns().size(); ++i) o << (i ? "," : "") << sweep_columns()[i];
+  o << '\n';
+  for (const auto& r : rows) {
+    const Bounce& b = r.bounce;
+    o << g17(r.St_t) << ',' << g17(r.h_min) << ',' << g17(base.rho_ratio) << ',' << g17(base.e_dc) << ','
+      << g17(b.V_inf) << ',' << g17(b.V_impact) << ',' << g17(b.eps) << ',' << g17(b.eps_over_edc) << ','
+      << g17(b.St) << ',' << g17(b.St_star) << ',' << g17(b.t_contact) << ','
+      << (std::isfinite(b.h_apex) ? g17(b.h_apex) : "nan") << ',' << (b.rebound ? 1 : 0) << ',' << r.steps
+      << '\n';
+  }
+  f.commit();
+}
+
+}  // namespace bouncekit::reduced

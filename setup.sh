@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages bouncekit needs, and only those that are missing.
+# Usage: ./setup.sh            (run as root, or with sudo available)
+set -euo pipefail
+
+packages=(
+  build-essential      # g++ 12, make
+  cmake                # >= 3.25 (Debian 12 ships 3.25.1)
+  git                  # version stamp in every output
+  libeigen3-dev        # Eigen3: dense/sparse linear algebra (cfd/)
+  libsundials-dev      # SUNDIALS 6.4: CVODE (reduced/); pulls in ~110 packages
+  libgsl-dev           # GSL 2.7: splines, fits, root finding
+  libboost-test-dev    # Boost.Test 1.74 (tests/)
+  libtomlplusplus-dev  # toml++ 3.3: case files
+  libcli11-dev         # CLI11 2.1: command line
+  nlohmann-json3-dev   # JSON output (summary.json, --json)
+  gnuplot-nox          # report figures (optional at run time)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+echo "setup: installing ${#missing[@]} missing package(s): ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,15 @@
+# verify: cross-checks against theory and reference data, the figures, the report.
+add_library(bouncekit_verify
+  src/check.cpp
+  src/reference_data.cpp
+  src/check_brenner.cpp
+  src/check_added_mass.cpp
+  src/check_roughness_log.cpp
+  src/check_legendre.cpp
+  src/figures.cpp
+  src/report.cpp)
+target_include_directories(bouncekit_verify PUBLIC include)
+target_compile_definitions(bouncekit_verify PRIVATE BOUNCEKIT_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+target_link_libraries(bouncekit_verify
+  PUBLIC bouncekit_reduced bouncekit_cfd bouncekit_core
+  PRIVATE bouncekit_warnings)

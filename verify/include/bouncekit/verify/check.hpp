@@ -1,0 +1,70 @@
+#pragma once
+// A verify check: named measurements, each with its expected value, its
+// tolerance (justified where the check is defined) and PASS/FAIL.
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace bouncekit::verify {
+
+enum class Compare {
+  abs,      // |measured - expected| <= tolerance
+  rel,      // |measured - expected| <= tolerance |expected|
+  below,    // measured <= expected
+  above,    // measured >= expected
+  report,   // no criterion: a figure worth reporting (does not affect PASS)
+};
+
+struct Measurement {
+  std::string name;
+  double measured = 0, expected = 0, tolerance = 0;
+  Compare compare = Compare::report;
+  std::string note;  // the reason for the tolerance, or what is reported
+  bool pass() const;
+  std::string criterion() const;  // "|Δ| ≤ 1e-05" etc.
+};
+
+struct FigureRef {
+  std::string png;      // relative to the report directory
+  std::string caption;
+  bool made = false;
+  std::string message;  // why not made
+};
+
+struct CheckResult {
+  std::string name, title, summary;
+  std::vector<Measurement> items;
+  std::vector<std::string> notes;
+  std::vector<FigureRef> figures;
+  double seconds = 0;
+  bool pass() const;
+  nlohmann::json to_json() const;
+};
+
+struct CheckContext {
+  std::filesystem::path report_dir;  // empty: no figures
+  std::filesystem::path data_dir;
+  int jobs = 1;
+  std::filesystem::path figure_dir() const { return report_dir / "figures"; }
+};
+
+struct Check {
+  std::string name, title;
+  std::function<CheckResult(const CheckContext&)> run;
+};
+
+const std::vector<Check>& all_checks();
+std::filesystem::path default_data_dir();  // $BOUNCEKIT_DATA or the source tree's data/
+
+// Runs the named checks ("all" or empty: every one); unknown names -> InputError listing the known ones.
+std::vector<CheckResult> run_checks(const std::vector<std::string>& names, const CheckContext& ctx);
+
+// The individual checks (one file each).
+CheckResult check_brenner(const CheckContext&);
+CheckResult check_added_mass(const CheckContext&);
+CheckResult check_roughness_log(const CheckContext&);
+CheckResult check_legendre(const CheckContext&);
+
+}  // namespace bouncekit::verify

@@ -1,0 +1,103 @@
+#include "bouncekit/verify/check.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "bouncekit/error.hpp"
+
+namespace bouncekit::verify {
+
+bool Measurement::pass() const {
+  if (!std::isfinite(measured)) return compare == Compare::report;
+  switch (compare) {
+    case Compare::abs: return std::abs(measured - expected) <= tolerance;
+    case Compare::rel: return std::abs(measured - expected) <= tolerance * std::abs(expected);
+    case Compare::below: return measured <= expected;
+    case Compare::above: return measured >= expected;
+    case Compare::report: return true;
+  }
+  return false;
+}
+
+std::string Measurement::criterion() const {
+  char buf[96];
+  switch (compare) {
+    case Compare::abs: std::snprintf(buf, sizeof buf, "|Δ| ≤ %.3g", tolerance); break;
+    case Compare::rel: std::snprintf(buf, sizeof buf, "|Δ|/|expected| ≤ %.3g", tolerance); break;
+    case Compare::below: std::snprintf(buf, sizeof buf, "≤ expected"); break;
+    case Compare::above: std::snprintf(buf, sizeof buf, "≥ expected"); break;
+    case Compare::report: std::snprintf(buf, sizeof buf, "reported"); break;
+  }
+  return buf;
+}
+
+bool CheckResult::pass() const {
+  for (const auto& m : items)
+    if (!m.pass()) return false;
+  return !items.empty();
+}
+
+nlohmann::json CheckResult::to_json() const {
+  nlohmann::json j{{"name", name}, {"title", title}, {"summary", summary}, {"pass", pass()}, {"seconds", seconds}};
+  j["measurements"] = nlohmann::json::array();
+  for (const auto& m : items) {
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    j["measurements"].push_back({{"name", m.name}, {"measured", num(m.measured)}, {"expected", num(m.expected)},
+                                 {"tolerance", num(m.tolerance)}, {"criterion", m.criterion()},
+                                 {"pass", m.pass()}, {"note", m.note}});
+  }
+  j["notes"] = notes;
+  j["figures"] = nlohmann::json::array();
+  for (const auto& f : figures)
+    j["figures"].push_back({{"png", f.png}, {"caption", f.caption}, {"made", f.made}, {"message", f.message}});
+  return j;
+}
+
+const std::vector<Check>& all_checks() {
+  static const std::vector<Check> checks{
+      {"brenner", "Brenner's drag series (eq 5.6) against its limits and a table", check_brenner},
+      {"added-mass", "Added-mass fit (eq 5.4) against Milne-Thomson's form", check_added_mass},
+      {"roughness-log", "Slope of eps against ln h_min is inversely proportional to St (§5.3)", check_roughness_log},
+      {"legendre", "Legendre's correlation eps/e_dc = exp(-beta/St*) fitted to the model (eq 5.3)", check_legendre},
+  };
+  return checks;
+}
+
+std::filesystem::path default_data_dir() {
+  if (const char* env = std::getenv("BOUNCEKIT_DATA"); env && *env) return env;
+  return BOUNCEKIT_DATA_DIR;
+}
+
+std::vector<CheckResult> run_checks(const std::vector<std::string>& names, const CheckContext& ctx) {
+  std::vector<const Check*> selected;
+  const bool all = names.empty() || (names.size() == 1 && names[0] == "all");
+  for (const auto& c : all_checks())
+    if (all) selected.push_back(&c);
+  if (!all) {
+    for (const auto& n : names) {
+      const Check* found = nullptr;
+      for (const auto& c : all_checks())
+        if (c.name == n) found = &c;
+      if (!found) {
+        std::string known;
+        for (const auto& c : all_checks()) known += " " + c.name;
+        throw InputError("verify: unknown check '" + n + "' (known:" + known + ", or all)");
+      }
+      selected.push_back(found);
+    }
+  }
+  std::vector<CheckResult> out;
+  for (const Check* c : selected) {
+    const auto t0 = std::chrono::steady_clock::now();
+    CheckResult r = c->run(ctx);
+    r.name = c->name;
+    r.title = c->title;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace bouncekit::verify

@@ -1,0 +1,201 @@
+#include "bouncekit/verify/report.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/gnuplot.hpp"
+#include "bouncekit/reduced/dimensional.hpp"
+#include "bouncekit/reduced/output.hpp"
+#include "bouncekit/reduced/sweep.hpp"
+#include "bouncekit/verify/check.hpp"
+#include "bouncekit/verify/figures.hpp"
+#include "bouncekit/version.hpp"
+
+namespace bouncekit::verify {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "—";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '&': o += "&amp;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string md_cell(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (c == '|') ? std::string("\\|") : std::string(1, c);
+  return o;
+}
+
+// One section: a heading, a paragraph, a table, figures. Both renderings are
+// made from it, so index.md and index.html always say the same thing.
+struct Section {
+  std::string heading, text;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> bullets;
+  std::vector<FigureRef> figures;
+};
+
+void render(const std::vector<Section>& secs, const std::string& title, std::ostream& md, std::ostream& html) {
+  md << "# " << title << "\n\n";
+  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << html_escape(title)
+       << "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em}"
+          "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;font-size:90%}"
+          "th{background:#eee}.PASS{color:#070;font-weight:bold}.FAIL{color:#b00;font-weight:bold}"
+          "img{max-width:100%}figure{margin:1em 0}figcaption{font-size:90%;color:#333}</style></head><body>\n"
+       << "<h1>" << html_escape(title) << "</h1>\n";
+  for (const auto& s : secs) {
+    md << "## " << s.heading << "\n\n";
+    html << "<h2>" << html_escape(s.heading) << "</h2>\n";
+    if (!s.text.empty()) {
+      md << s.text << "\n\n";
+      html << "<p>" << html_escape(s.text) << "</p>\n";
+    }
+    if (!s.header.empty()) {
+      md << "|";
+      for (const auto& h : s.header) md << " " << md_cell(h) << " |";
+      md << "\n|";
+      for (std::size_t i = 0; i < s.header.size(); ++i) md << "---|";
+      md << "\n";
+      html << "<table><tr>";
+      for (const auto& h : s.header) html << "<th>" << html_escape(h) << "</th>";
+      html << "</tr>\n";
+      for (const auto& r : s.rows) {
+        md << "|";
+        html << "<tr>";
+        for (const auto& c : r) {
+          md << " " << md_cell(c) << " |";
+          const bool verdict = c == "PASS" || c == "FAIL";
+          html << "<td" << (verdict ? " class=\"" + c + "\"" : "") << ">" << html_escape(c) << "</td>";
+        }
+        md << "\n";
+        html << "</tr>\n";
+      }
+      md << "\n";
+      html << "</table>\n";
+    }
+    if (!s.bullets.empty()) {
+      html << "<ul>\n";
+      for (const auto& b : s.bullets) {
+        md << "- " << b << "\n";
+        html << "<li>" << html_escape(b) << "</li>\n";
+      }
+      md << "\n";
+      html << "</ul>\n";
+    }
+    for (const auto& f : s.figures) {
+      const std::string stem = fs::path(f.png).replace_extension("").string();
+      if (f.made) {
+        md << "![" << f.caption << "](" << f.png << ")\n\n*" << f.caption << "* Data: `" << stem << ".dat`-style files and `"
+           << stem << ".gp` beside the image.\n\n";
+        html << "<figure><img src=\"" << html_escape(f.png) << "\" alt=\"" << html_escape(f.caption) << "\"><figcaption>"
+             << html_escape(f.caption) << " Script: <code>" << html_escape(stem) << ".gp</code></figcaption></figure>\n";
+      } else {
+        md << "> **Figure not drawn** (" << f.message << "): " << f.caption << " Script: `" << stem << ".gp`.\n\n";
+        html << "<p><em>Figure not drawn (" << html_escape(f.message) << "): " << html_escape(f.caption)
+             << " Script: <code>" << html_escape(stem) << ".gp</code></em></p>\n";
+      }
+    }
+  }
+  html << "</body></html>\n";
+}
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  char b[64];
+  std::strftime(b, sizeof b, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
+  return b;
+}
+
+}  // namespace
+
+bool write_report(const ReportOptions& o) {
+  ensure_directory(o.out);
+  const fs::path figdir = o.out / "figures";
+  ensure_directory(figdir);
+  const auto t0 = std::chrono::steady_clock::now();
+
+  CheckContext ctx;
+  ctx.report_dir = o.out;
+  ctx.data_dir = default_data_dir();
+  ctx.jobs = o.jobs;
+  const std::vector<CheckResult> results = run_checks({}, ctx);
+
+  std::vector<Section> secs;
+  Section overview{"Summary", "", {"check", "what", "verdict", "time [s]"}, {}, {}, {}};
+  bool all_pass = true;
+  for (const auto& r : results) {
+    all_pass = all_pass && r.pass();
+    overview.rows.push_back({r.name, r.title, r.pass() ? "PASS" : "FAIL", num(r.seconds)});
+  }
+  overview.text = std::string("Generated ") + now_utc() + " by bouncekit " + version_string() + ". " +
+                  (all_pass ? "Every check passed." : "At least one check FAILED.");
+  secs.push_back(overview);
+
+  for (const auto& r : results) {
+    Section s{"Check `" + r.name + "`: " + r.title, r.summary,
+              {"measurement", "measured", "expected", "criterion", "verdict", "reason / note"}, {}, r.notes, r.figures};
+    for (const auto& m : r.items)
+      s.rows.push_back({m.name, num(m.measured), m.compare == Compare::report ? "—" : num(m.expected), m.criterion(),
+                        m.compare == Compare::report ? "info" : (m.pass() ? "PASS" : "FAIL"), m.note});
+    secs.push_back(s);
+  }
+
+  // The sweep behind Figs. 19/20/23: steel in oil (rho_p/rho_f = 7.8/0.935), e_dc = 0.97.
+  reduced::SphereWallParams base;
+  base.rho_ratio = 7.8 / 0.935;
+  base.e_dc = 0.97;
+  base.St_t = 1.0;
+  base.h_min = 1e-3;
+  const auto St = reduced::parse_range(o.full ? "5:2000:60log" : "5:2000:30log", "St");
+  const auto hmin = reduced::parse_range(o.full ? "1e-6:1e-1:21log" : "1e-5:1e-2:7log", "hmin");
+  const auto rows = reduced::run_sweep(St, hmin, base, o.jobs);
+  reduced::write_sweep_csv(o.out / "sweep.csv", rows, base, "bouncekit report");
+  Section sweep{"Reduced-model sweep (St_t × h_min)",
+                "rho_p/rho_f = 8.342 (steel in oil, §5.3), e_dc = 0.97, added mass from the fit eq 5.4, h0 = 20a. " +
+                    std::to_string(rows.size()) + " runs; the table is sweep.csv.",
+                {}, {}, {}, {}};
+  for (const auto& f : sweep_figures(rows, base, figdir)) sweep.figures.push_back(to_ref(f, o.out));
+  secs.push_back(sweep);
+
+  Section versions{"Versions", "The code and the libraries it was built against.", {"component", "version"}, {}, {}, {}};
+  versions.rows.push_back({"bouncekit", version_string()});
+  for (const auto& [k, v] : library_versions()) versions.rows.push_back({k, v});
+  versions.rows.push_back({"gnuplot", gnuplot_version().value_or("not installed (figures are replaced by notes)")});
+  secs.push_back(versions);
+
+  std::ostringstream md, html;
+  render(secs, "bouncekit validation report", md, html);
+  write_file_atomic(o.out / "index.md", md.str());
+  write_file_atomic(o.out / "index.html", html.str());
+
+  nlohmann::json summary{{"code_version", version_string()}, {"generated", now_utc()}, {"all_pass", all_pass},
+                         {"full", o.full},
+                         {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  summary["checks"] = nlohmann::json::array();
+  for (const auto& r : results) summary["checks"].push_back(r.to_json());
+  write_file_atomic(o.out / "summary.json", summary.dump(2) + "\n");
+  return all_pass;
+}
+
+}  // namespace bouncekit::verify
