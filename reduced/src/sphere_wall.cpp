@@ -52,13 +52,16 @@ void SphereWallParams::validate() const {
   if (U0) require(std::isfinite(*U0), "U0 must be finite");
   require(std::isnan(camera_dt) || camera_dt > 0.0, "camera dt must be > 0 (got " + num(camera_dt) + ")");
   require(rtol >= 1e-14 && rtol <= 1e-3, "rtol must be in [1e-14, 1e-3] (got " + num(rtol) + ")");
+  require(std::isfinite(gravity) && gravity >= 0.0, "gravity factor must be finite and >= 0");
 }
 
-double SphereWallParams::initial_velocity() const { return U0 ? *U0 : -1.0 / brenner(h0).lambda; }
+double SphereWallParams::initial_velocity() const {
+  return U0 ? *U0 : -gravity / (wall_drag ? brenner(h0).lambda : 1.0);
+}
 
 double sphere_wall_acceleration(const SphereWallParams& p, double h, double U) {
-  const double lam = BrennerTable::instance().lambda(h);
-  return -(1.0 + lam * U) / (p.St_t * (1.0 + p.added_mass.value(h) / p.rho_ratio));
+  const double lam = p.wall_drag ? BrennerTable::instance().lambda(h) : 1.0;
+  return -(p.gravity + lam * U) / (p.St_t * (1.0 + p.added_mass.value(h) / p.rho_ratio));
 }
 
 SphereWallResult simulate(const SphereWallParams& p) {
@@ -70,19 +73,19 @@ SphereWallResult simulate(const SphereWallParams& p) {
   // trial step; lambda is still defined there down to kMinGap.
   auto rhs = [&](double, const double* y, double* f) -> int {
     if (!(y[0] > kMinGap) || !std::isfinite(y[1])) return 1;  // recoverable: CVODE cuts the step
-    double lam, dlam;
-    table.lambda_and_slope(y[0], lam, dlam);
+    double lam = 1.0, dlam = 0.0;
+    if (p.wall_drag) table.lambda_and_slope(y[0], lam, dlam);
     f[0] = y[1];
-    f[1] = -(1.0 + lam * y[1]) / (p.St_t * (1.0 + p.added_mass.value(y[0]) * inv_R));
+    f[1] = -(p.gravity + lam * y[1]) / (p.St_t * (1.0 + p.added_mass.value(y[0]) * inv_R));
     return 0;
   };
   auto jac = [&](double, const double* y, const double*, double* J) -> int {
     if (!(y[0] > kMinGap)) return 1;
-    double lam, dlam;
-    table.lambda_and_slope(y[0], lam, dlam);
+    double lam = 1.0, dlam = 0.0;
+    if (p.wall_drag) table.lambda_and_slope(y[0], lam, dlam);
     const double m = p.St_t * (1.0 + p.added_mass.value(y[0]) * inv_R);
     const double dm = p.St_t * p.added_mass.slope(y[0]) * inv_R;
-    const double force = -(1.0 + lam * y[1]);
+    const double force = -(p.gravity + lam * y[1]);
     J[0] = 0.0;                                   // d(dh/dt)/dh
     J[1] = -dlam * y[1] / m - force * dm / (m * m);  // d(dU/dt)/dh
     J[2] = 1.0;                                   // d(dh/dt)/dU
@@ -96,7 +99,7 @@ SphereWallResult simulate(const SphereWallParams& p) {
   // function that is zero at t0 would only confuse the root finder. It is
   // switched on at the first contact, where the integration restarts anyway.
   std::array<double, 2> y0{p.h0, p.initial_velocity()};
-  const double gravity_scale = 1.0 / (p.St_t * (1.0 + p.added_mass.value(p.h0) * inv_R));
+  const double gravity_scale = std::max(p.gravity, 1e-300) / (p.St_t * (1.0 + p.added_mass.value(p.h0) * inv_R));
   bool track_peak = sphere_wall_acceleration(p, y0[0], y0[1]) < -1e-6 * gravity_scale;
   auto roots = [&](double, const double* y, double* g) -> int {
     double f[2];
@@ -150,6 +153,8 @@ SphereWallResult simulate(const SphereWallParams& p) {
     if (status != Cvode::Status::root) continue;
 
     const auto info = ode.root_info();
+    using K = Event::Kind;
+    out.events.push_back({info[0] ? K::contact : (info[1] ? K::apex : K::peak), t, h, U});
     if (info[0] != 0) {
       // Contact: the velocity jump of the dry collision, then restart at h_min exactly.
       ++contacts;
@@ -175,7 +180,8 @@ SphereWallResult simulate(const SphereWallParams& p) {
       ode.reinit(t, yplus);
       record(t, yplus[0], yplus[1]);
       if (!std::isnan(p.camera_dt)) camera_deadline = t + p.camera_dt;
-      awaiting_apex = true;
+      awaiting_apex = p.gravity > 0.0;  // without gravity nothing brings the sphere back: no apex
+      if (!awaiting_apex) out.bounces.push_back(current);
     } else if (info[1] != 0 && awaiting_apex) {
       // Apex of the rebound: the next approach starts here.
       current.t_apex = t;

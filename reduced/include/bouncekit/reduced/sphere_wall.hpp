@@ -41,6 +41,11 @@ struct SphereWallParams {
   double camera_dt = std::numeric_limits<double>::quiet_NaN();
   double rtol = 1e-10;
   bool record_trajectory = false;
+  // Model switches for verification against closed forms: wall_drag = false
+  // replaces lambda(h) by 1 (unbounded Stokes drag); gravity scales the
+  // buoyancy-corrected weight (1: eq 5.5, 0: none).
+  bool wall_drag = true;
+  double gravity = 1.0;
 
   void validate() const;  // throws InputError naming the parameter and its accepted range
   double initial_velocity() const;
@@ -60,10 +65,17 @@ struct TrajectoryPoint {
   double t, h, U, dUdt;
 };
 
+// Every event the root finder reported, in order (for bookkeeping checks).
+struct Event {
+  enum class Kind { contact, apex, peak } kind;
+  double t, h, U;
+};
+
 struct SphereWallResult {
   std::vector<Bounce> bounces;
   bool at_rest = false;  // the last approach ended at rest on the roughness
   std::vector<TrajectoryPoint> trajectory;  // every internal step, if recorded
+  std::vector<Event> events;
   long steps = 0, rhs_evals = 0;
 };
 
