@@ -67,7 +67,7 @@ Runner add_reduced(CLI::App& app) {
   auto* cmd = app.add_subcommand("reduced", "coefficient of restitution from the reduced Re<<1 sphere-wall model (eqs 5.1-5.6)");
   auto* st = cmd->add_option("--St", o->St, "terminal-velocity Stokes number St_t = rho_p V_t d/(9 mu), > 0");
   auto* rr = cmd->add_option("--rho-ratio", o->rho_ratio, "density ratio rho_p/rho_f, > 1");
-  auto* hm = cmd->add_option("--hmin", o->hmin, "roughness height (contact gap) in units of a, in (0, h0)");
+  auto* hm = cmd->add_option("--hmin", o->hmin, "roughness height (contact gap) in units of a, in [1e-10, h0)");
   auto* ed = cmd->add_option("--edc", o->edc, "dry coefficient of restitution, [0, 1]");
   auto* h0 = cmd->add_option("--h0", o->h0, "initial gap in units of a (default 20)");
   auto* cs = cmd->add_option("--case", o->case_file, "dimensional case file (TOML, SI or CGS)");

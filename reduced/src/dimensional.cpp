@@ -68,8 +68,8 @@ DimensionalCase load_case(const std::filesystem::path& file) {
                      std::to_string(c.rho_f) + " (the sphere must settle toward the wall)");
   if (!(c.h_min < c.h0))
     throw InputError(r.where("h_min") + ": h_min must be in (0, h0) with h0 = " + std::to_string(c.h0));
-  if (c.h_min / c.radius() < 1e-14)
-    throw InputError(r.where("h_min") + ": h_min/a must be >= 1e-14");
+  if (c.h_min / c.radius() < kMinContactGap)
+    throw InputError(r.where("h_min") + ": h_min must be >= 1e-10 a = " + std::to_string(kMinContactGap * c.radius()));
   return c;
 }
 

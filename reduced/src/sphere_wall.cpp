@@ -45,8 +45,8 @@ void SphereWallParams::validate() const {
   require(std::isfinite(rho_ratio) && rho_ratio > 1.0,
           "rho-ratio rho_p/rho_f must be finite and > 1 so the sphere settles (got " + num(rho_ratio) + ")");
   require(std::isfinite(h0) && h0 > 0.0 && h0 <= 1e6, "h0/a must be in (0, 1e6] (got " + num(h0) + ")");
-  require(std::isfinite(h_min) && h_min >= kMinGap && h_min < h0,
-          "hmin/a must be in [1e-14, h0) with h0 = " + num(h0) + " (got " + num(h_min) + ")");
+  require(std::isfinite(h_min) && h_min >= kMinContactGap && h_min < h0,
+          "hmin/a must be in [1e-10, h0) with h0 = " + num(h0) + " (got " + num(h_min) + ")");
   require(std::isfinite(e_dc) && e_dc >= 0.0 && e_dc <= 1.0, "edc must be in [0, 1] (got " + num(e_dc) + ")");
   require(bounces >= 1 && bounces <= 1000, "bounces must be in [1, 1000] (got " + std::to_string(bounces) + ")");
   if (U0) require(std::isfinite(*U0), "U0 must be finite");
@@ -111,9 +111,10 @@ SphereWallResult simulate(const SphereWallParams& p) {
   };
 
   Cvode ode(2, rhs, 0.0, y0);
-  // Gap errors are held to rtol of h_min, velocity errors to rtol of 1e-3 V_t
-  // (impact velocities near the rebound threshold are that small).
-  const std::array<double, 2> atol{p.rtol * p.h_min, p.rtol * 1e-3};
+  // Gap errors are held to rtol of h_min; velocity errors to rtol of the
+  // smallest velocity that matters: 1e-3 V_t near the rebound threshold, or
+  // the quasi-static drainage velocity ~ h_min V_t/a when that is smaller.
+  const std::array<double, 2> atol{p.rtol * p.h_min, p.rtol * std::min(1e-3, p.h_min)};
   ode.set_tolerances(p.rtol, atol);
   ode.set_jacobian(jac);
   const std::array<int, 3> dirs{-1, -1, +1};
@@ -133,6 +134,7 @@ SphereWallResult simulate(const SphereWallParams& p) {
   double V_inf = std::max(0.0, -y0[1]);
   double camera_deadline = -1.0;
   int contacts = 0;
+  long steps_before_reinit = 0, rhs_before_reinit = 0;  // CVODE counters restart at each re-init
   Bounce current;
   bool awaiting_apex = false;
 
@@ -177,6 +179,8 @@ SphereWallResult simulate(const SphereWallParams& p) {
         break;
       }
       track_peak = true;
+      steps_before_reinit += ode.num_steps();
+      rhs_before_reinit += ode.num_rhs_evals();
       ode.reinit(t, yplus);
       record(t, yplus[0], yplus[1]);
       if (!std::isnan(p.camera_dt)) camera_deadline = t + p.camera_dt;
@@ -198,7 +202,13 @@ SphereWallResult simulate(const SphereWallParams& p) {
       V_inf = 0.0;  // apex of an upward launch (U0 > 0): the approach starts here
     } else if (info[2] != 0 && U < 0.0) {
       V_inf = std::max(V_inf, -U);  // located maximum of |U| on the way down
+      // One maximum per approach; in the quasi-static drainage that follows
+      // dU/dt hovers near zero and must not generate roots.
+      track_peak = false;
     }
+    if (out.events.size() > 100u * std::size_t(p.bounces) + 100u)
+      throw NumericalError("reduced model: " + std::to_string(out.events.size()) + " root events by t = " + num(t) +
+                           " (h = " + num(h) + ", U = " + num(U) + "): the event logic is not converging");
   }
 
   if (!std::isnan(p.camera_dt)) {
@@ -209,8 +219,8 @@ SphereWallResult simulate(const SphereWallParams& p) {
     }
   }
   if (out.bounces.size() > std::size_t(p.bounces)) out.bounces.resize(p.bounces);  // extras seen while waiting for the camera
-  out.steps = ode.num_steps();
-  out.rhs_evals = ode.num_rhs_evals();
+  out.steps = steps_before_reinit + ode.num_steps();
+  out.rhs_evals = rhs_before_reinit + ode.num_rhs_evals();
   return out;
 }
 

@@ -1,4 +1,78 @@
+// Check `added-mass`: the fit of eq 5.4 against Milne-Thomson's form.
+//
+// Physics: the added-mass coefficient C_M(h) of a sphere moving normal to a
+// plane wall, from potential flow. Forms:
+//   fit (paper eq 5.4)  C_M = 1/2 {1 + 1.591/(1.917 + h/a)^3.887}
+//   Milne-Thomson 1968  C_M = 1/2 {1 + 3/8 (a/(a+h))^3}, valid to O((a/(a+h))^3)
+// Expected: both tend to the unbounded value 1/2; they agree where the
+// (a/(a+h))^3 term is small, and differ most at contact, where the truncated
+// image series is least reliable: fit 0.5634 (the paper quotes 0.563) against
+// 0.6875. Which contact value is right is settled by the exact image series
+// (issue 5); here the difference is measured and reported.
+#include <cmath>
+#include <cstdio>
+
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/gnuplot.hpp"
+#include "bouncekit/reduced/added_mass.hpp"
 #include "bouncekit/verify/check.hpp"
+
 namespace bouncekit::verify {
-CheckResult check_added_mass(const CheckContext&) { return {}; }
+using namespace bouncekit::reduced;
+
+CheckResult check_added_mass(const CheckContext& ctx) {
+  CheckResult res;
+  res.summary = "Eq 5.4 (the default in the reduced model) against the leading image term of Milne-Thomson, "
+                "over 0 <= h/a <= 10.";
+  const AddedMass fit{AddedMassModel::fit}, mt{AddedMassModel::milne_thomson};
+
+  res.items.push_back({"fit C_M at contact", fit.value(0.0), 0.563, 5e-4, Compare::abs,
+                       "paper quotes 0.563: half a unit of its last digit"});
+  res.items.push_back({"Milne-Thomson C_M at contact", mt.value(0.0), 0.6875, 1e-15, Compare::abs,
+                       "1/2 (1 + 3/8) exactly, to round-off"});
+
+  double worst = 0, where = 0, worst_far = 0, where_far = 0;
+  std::string dat = "# bouncekit: added-mass coefficient of a sphere moving normal to a wall\n"
+                    "# columns: h/a, fit (eq 5.4), Milne-Thomson, constant\n";
+  for (int i = 0; i <= 1000; ++i) {
+    const double h = 10.0 * i / 1000.0;
+    const double d = std::abs(fit.value(h) - mt.value(h));
+    if (d > worst) worst = d, where = h;
+    if (h >= 2.0 && d / mt.value(h) > worst_far) worst_far = d / mt.value(h), where_far = h;
+    char line[96];
+    std::snprintf(line, sizeof line, "%.6g,%.10g,%.10g,0.5\n", h, fit.value(h), mt.value(h));
+    dat += line;
+  }
+  char note[160];
+  std::snprintf(note, sizeof note, "largest at h/a = %.3g: the fit lies %.1f%% below Milne-Thomson there", where,
+                100.0 * worst / mt.value(where));
+  res.items.push_back({"max |fit - Milne-Thomson| over 0 <= h/a <= 10", worst, NAN, NAN, Compare::report, note});
+  std::snprintf(note, sizeof note,
+                "beyond h = 2a the wall correction is under 1.4%% of C_M in either form, so forms of the right "
+                "order must agree within 1%% (worst at h/a = %.3g)",
+                where_far);
+  res.items.push_back({"max rel. difference for h/a >= 2", worst_far, 0.0, 0.01, Compare::abs, note});
+  res.items.push_back({"|fit - 1/2| at h/a = 10", std::abs(fit.value(10.0) - 0.5), 0.0, 1e-3, Compare::abs,
+                       "unbounded limit: the (a/(a+h))^3 correction is < 1e-3 at h = 10a"});
+
+  if (!ctx.report_dir.empty()) {
+    const auto dir = ctx.figure_dir();
+    ensure_directory(dir);
+    write_file_atomic(dir / "added_mass.dat", dat);
+    Figure f;
+    f.png = dir / "added_mass.png";
+    f.title = "Added mass of a sphere moving normal to a wall (cf. paper Fig. 22)";
+    f.xlabel = "h/a";
+    f.ylabel = "C_M";
+    f.key = "top right";
+    f.series = {{"added_mass.dat", "1:2", "fit, eq 5.4", "lines lw 3", ""},
+                {"added_mass.dat", "1:3", "Milne-Thomson 1/2 {1 + 3/8 (a/(a+h))^3}", "lines lw 2 dt 2", ""},
+                {"added_mass.dat", "1:4", "unbounded fluid, 1/2", "lines lw 1 dt 3", ""}};
+    const auto r = make_figure(f);
+    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
+                           "C_M(h): the fit of eq 5.4 against the leading image term.", r.made, r.message});
+  }
+  return res;
 }
+
+}  // namespace bouncekit::verify

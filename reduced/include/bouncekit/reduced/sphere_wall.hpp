@@ -28,10 +28,15 @@
 
 namespace bouncekit::reduced {
 
+// Smallest accepted roughness height h_min/a. Below it the quasi-static
+// drainage velocity (~ h_min V_t) is lost in the round-off of 1 + lambda U;
+// physically 1e-10 a is already sub-atomic for any sphere in these studies.
+inline constexpr double kMinContactGap = 1e-10;
+
 struct SphereWallParams {
   double St_t = 0.0;       // terminal-velocity Stokes number, > 0
   double rho_ratio = 0.0;  // rho_p / rho_f, > 1 (the sphere sinks)
-  double h_min = 0.0;      // contact gap / a, in (0, h0)
+  double h_min = 0.0;      // contact gap / a, in [kMinContactGap, h0)
   double e_dc = 0.0;       // dry coefficient of restitution, [0, 1]
   double h0 = 20.0;        // initial gap / a
   std::optional<double> U0;  // initial dh/dt / V_t; default -1/lambda(h0), the local terminal velocity
