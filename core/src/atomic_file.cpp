@@ -14,8 +14,10 @@ namespace {
 fs::path temp_name_for(const fs::path& target) {
   // pid + counter: unique across threads and concurrent processes.
   static std::atomic<unsigned> counter{0};
-  auto name = "." + target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-              std::to_string(counter++);
+  // Built by appending: GCC 12 gives a false -Wrestrict on "." + std::string (GCC PR 105329).
+  std::string name(".");
+  name.append(target.filename().string()).append(".tmp.").append(std::to_string(::getpid()));
+  name.append(".").append(std::to_string(counter++));
   return target.parent_path() / name;
 }
 }  // namespace

@@ -80,14 +80,15 @@ PlotResult make_figure(const Figure& fig) {
   gp.replace_extension(".gp");
   std::ostringstream s;
   s << "# written by bouncekit; run `gnuplot " << gp.filename().string() << "` to remake the figure\n";
-  s << "set terminal pngcairo size " << fig.size << " enhanced font 'Sans,11'\n";
+  s << "set terminal pngcairo size " << fig.size << " noenhanced font 'Sans,11'\n";
   s << "set output " << gnuplot_quote(fig.png.filename().string()) << "\n";
   s << "set datafile separator ','\nset datafile commentschars '#'\nset grid\n";
   s << "set key " << fig.key << "\n";
   for (const auto& l : fig.preamble) s << l << "\n";
   auto axes = [&](const std::string& ylabel) {
     s << "set xlabel " << gnuplot_quote(fig.xlabel) << "\nset ylabel " << gnuplot_quote(ylabel) << "\n";
-    s << (fig.logx ? "set logscale x\n" : "unset logscale x\n") << (fig.logy ? "set logscale y\n" : "unset logscale y\n");
+    s << (fig.logx ? "set logscale x\nset format x '%g'\n" : "unset logscale x\n")
+      << (fig.logy ? "set logscale y\nset format y '%g'\n" : "unset logscale y\n");
     if (!fig.xrange.empty()) s << "set xrange " << fig.xrange << "\n";
     if (!fig.yrange.empty()) s << "set yrange " << fig.yrange << "\n";
   };

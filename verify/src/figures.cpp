@@ -19,6 +19,11 @@ std::string g(double v) {
   std::snprintf(b, sizeof b, "%.8g", v);
   return b;
 }
+std::string label(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
 
 // Rows grouped by one key, as gnuplot index blocks (two blank lines apart).
 template <class Key>
@@ -69,8 +74,9 @@ std::vector<FigureOut> sweep_figures(const std::vector<SweepRow>& rows, const re
     f.ylabel = "eps / e_dc";
     f.logx = true;
     f.yrange = "[0:1.05]";
+    f.key = "bottom right";
     for (std::size_t k = 0; k < hmins.size(); ++k)
-      f.series.push_back({by_h, which == 0 ? "1:3" : "2:3", "h_min/a = " + g(hmins[k]), "linespoints lw 2 pt 7 ps 0.6",
+      f.series.push_back({by_h, which == 0 ? "1:3" : "2:3", "h_min/a = " + label(hmins[k]), "linespoints lw 2 pt 7 ps 0.6",
                           "index " + std::to_string(k)});
     f.series.push_back({"", "exp(-35/x)", "Legendre et al. 2006, beta = 35", "lines lw 2 dt 2 lc rgb 'black'", ""});
     const PlotResult r = make_figure(f);
@@ -98,7 +104,7 @@ std::vector<FigureOut> sweep_figures(const std::vector<SweepRow>& rows, const re
   f.size = "1000,600";
   const std::size_t stride = sts.size() > 8 ? (sts.size() + 7) / 8 : 1;  // at most ~8 curves stay readable
   for (std::size_t k = 0; k < sts.size(); k += stride)
-    f.series.push_back({by_st, "1:2", "St_t = " + g(sts[k]), "linespoints lw 2 pt 7 ps 0.6",
+    f.series.push_back({by_st, "1:2", "St_t = " + label(sts[k]), "linespoints lw 2 pt 7 ps 0.6",
                         "index " + std::to_string(k)});
   const PlotResult r = make_figure(f);
   out.push_back({f.png.string(), "Reduced model: eps against h_min/a (log axis) for several St_t (compare Fig. 23).",
