@@ -20,7 +20,7 @@ using namespace bouncekit::reduced;
 namespace {
 struct SweepOptions {
   std::string St = "10:1000:20log", hmin = "1e-5:1e-2:7log", csv, plot_dir, added_mass = "fit";
-  double rho_ratio = NAN, edc = NAN, h0 = 20.0;
+  double rho_ratio = NAN, edc = NAN, h0 = 20.0, rtol = 1e-10;
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
 };
 
@@ -32,6 +32,7 @@ SphereWallParams base_params(const SweepOptions& o) {
   p.e_dc = o.edc;
   p.h0 = o.h0;
   p.added_mass.model = parse_added_mass(o.added_mass);
+  p.rtol = o.rtol;
   return p;
 }
 }  // namespace
@@ -49,6 +50,8 @@ Runner add_sweep(CLI::App& app, const std::string& command_line) {
   cmd->add_option("--csv", o->csv, "output CSV, one row per run")->required();
   cmd->add_option("--plot-dir", o->plot_dir, "write the figures (PNG + .dat + .gp) here");
   cmd->add_option("--jobs", o->jobs, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+  cmd->add_option("--rtol", o->rtol, "CVODE relative tolerance (1e-10: eps to ~3e-7; 1e-8: ~1e-5, 2x faster)")
+      ->check(CLI::Range(1e-14, 1e-3))->capture_default_str();
   return [o, command_line] {
     const auto St = parse_range(o->St, "--St");
     const auto hmin = parse_range(o->hmin, "--hmin");

@@ -178,6 +178,46 @@ bool write_report(const ReportOptions& o) {
   for (const auto& f : sweep_figures(rows, base, figdir)) sweep.figures.push_back(to_ref(f, o.out));
   secs.push_back(sweep);
 
+  // A single dimensional run, the analogue of the paper's Fig. 12.
+  {
+    const fs::path case_file = fs::path(BOUNCEKIT_CASES_DIR) / "reduced-steel-oil.toml";
+    const reduced::DimensionalCase c = reduced::load_case(case_file);
+    const reduced::SphereWallParams p = c.nondimensional();
+    const reduced::SphereWallResult r = reduced::simulate(p);
+    const auto u = reduced::labels(c.units);
+    reduced::write_trajectory_csv(figdir / "trajectory_steel_oil.dat", r,
+                                  "# case: verify/cases/reduced-steel-oil.toml\n# units: t [s], h [cm], U [cm/s]\n",
+                                  c.time_scale(), c.radius(), c.terminal_velocity());
+    Figure f;
+    f.png = figdir / "trajectory_steel_oil.png";
+    f.title = "Steel sphere in oil, released 0.6 cm above the wall (cf. paper Fig. 12)";
+    f.xlabel = "t [s]";
+    f.ylabel = "gap h [cm]";
+    f.ylabel2 = "U [cm/s]";
+    f.multiplot_two_rows = true;
+    f.size = "900,800";
+    f.key = "top right";
+    f.series = {{"trajectory_steel_oil.dat", "1:2", "h(t)", "lines lw 2", ""},
+                {"trajectory_steel_oil.dat", "1:3", "U(t)", "lines lw 2", ""}};
+    f.panel_of = {0, 1};
+    const PlotResult pr = make_figure(f);
+    Section s{"Reduced model: one dimensional run", "Case file verify/cases/reduced-steel-oil.toml (d = 0.3 cm, "
+              "rho_p = 7.8, rho_f = 0.935, mu = 0.1 P, h_min = 1.2 um, e_dc = 0.97, released from rest).",
+              {"bounce", "V_inf [cm/s]", "V_impact [cm/s]", "eps", "St", "St*", "Re", "e_dt (1 ms)", "t_c [s]"},
+              {}, {}, {}};
+    int k = 0;
+    for (const auto& b : r.bounces)
+      s.rows.push_back({std::to_string(++k), num(b.V_inf * c.terminal_velocity()),
+                        num(b.V_impact * c.terminal_velocity()), num(b.eps), num(b.St), num(b.St_star),
+                        num(c.rho_f * b.V_inf * c.terminal_velocity() * c.d / c.mu), num(b.e_camera),
+                        num(b.t_contact * c.time_scale())});
+    s.bullets.push_back(std::string("velocities in ") + u.velocity +
+                        "; the model has Stokes drag only, so at this Re (~80) it overestimates the approach speed "
+                        "that the CFD (paper: Re 63, St 58) finds.");
+    s.figures.push_back({fs::relative(f.png, o.out).string(), "h(t) and U(t) of the reduced model.", pr.made, pr.message});
+    secs.push_back(s);
+  }
+
   Section versions{"Versions", "The code and the libraries it was built against.", {"component", "version"}, {}, {}, {}};
   versions.rows.push_back({"bouncekit", version_string()});
   for (const auto& [k, v] : library_versions()) versions.rows.push_back({k, v});
