@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "bouncekit/atomic_file.hpp"
 #include "bouncekit/error.hpp"
+#include "bouncekit/gnuplot.hpp"
 
 namespace bouncekit::verify {
 
@@ -53,6 +55,16 @@ nlohmann::json CheckResult::to_json() const {
   for (const auto& f : figures)
     j["figures"].push_back({{"png", f.png}, {"caption", f.caption}, {"made", f.made}, {"message", f.message}});
   return j;
+}
+
+FigureRef draw_figure(const CheckContext& ctx, const std::string& data_file, const std::string& data,
+                      const std::string& png_name, Figure fig, const std::string& caption) {
+  const auto dir = ctx.figure_dir();
+  ensure_directory(dir);
+  if (!data_file.empty()) write_file_atomic(dir / data_file, data);
+  fig.png = dir / png_name;
+  const PlotResult r = make_figure(fig);
+  return {std::filesystem::relative(fig.png, ctx.report_dir).string(), caption, r.made, r.message};
 }
 
 const std::vector<Check>& all_checks() {

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bouncekit/atomic_file.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/added_mass.hpp"
 #include "bouncekit/verify/check.hpp"
@@ -56,11 +55,7 @@ CheckResult check_added_mass(const CheckContext& ctx) {
                        "unbounded limit: the (a/(a+h))^3 correction is < 1e-3 at h = 10a"});
 
   if (!ctx.report_dir.empty()) {
-    const auto dir = ctx.figure_dir();
-    ensure_directory(dir);
-    write_file_atomic(dir / "added_mass.dat", dat);
     Figure f;
-    f.png = dir / "added_mass.png";
     f.title = "Added mass of a sphere moving normal to a wall (cf. paper Fig. 22)";
     f.xlabel = "h/a";
     f.ylabel = "C_M";
@@ -68,9 +63,8 @@ CheckResult check_added_mass(const CheckContext& ctx) {
     f.series = {{"added_mass.dat", "1:2", "fit, eq 5.4", "lines lw 3", ""},
                 {"added_mass.dat", "1:3", "Milne-Thomson 1/2 {1 + 3/8 (a/(a+h))^3}", "lines lw 2 dt 2", ""},
                 {"added_mass.dat", "1:4", "unbounded fluid, 1/2", "lines lw 1 dt 3", ""}};
-    const auto r = make_figure(f);
-    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
-                           "C_M(h): the fit of eq 5.4 against the leading image term.", r.made, r.message});
+    res.figures.push_back(draw_figure(ctx, "added_mass.dat", dat, "added_mass.png", f,
+                                      "C_M(h): the fit of eq 5.4 against the leading image term."));
   }
   return res;
 }

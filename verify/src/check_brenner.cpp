@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bouncekit/atomic_file.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/brenner.hpp"
 #include "bouncekit/verify/check.hpp"
@@ -33,8 +32,6 @@ std::string g(double v) {
 }
 
 FigureRef figure(const CheckContext& ctx) {
-  const auto dir = ctx.figure_dir();
-  ensure_directory(dir);
   std::string dat = "# bouncekit: lambda(gap) from the series, the lubrication asymptote and the far field\n"
                     "# columns: gap/a, lambda, asymptote, far_field\n";
   for (int i = 0; i <= 220; ++i) {
@@ -44,9 +41,7 @@ FigureRef figure(const CheckContext& ctx) {
     std::snprintf(line, sizeof line, "%.8g,%.12g,%.12g,%.12g\n", h, v.lambda, v.asymptote, brenner_far_field(h));
     dat += line;
   }
-  write_file_atomic(dir / "brenner_lambda.dat", dat);
   Figure f;
-  f.png = dir / "brenner_lambda.png";
   f.title = "Wall drag correction lambda(h), eq 5.6";
   f.xlabel = "gap h/a";
   f.ylabel = "lambda - 1";
@@ -56,13 +51,11 @@ FigureRef figure(const CheckContext& ctx) {
   f.series = {{"brenner_lambda.dat", "1:($2-1)", "Brenner series", "lines lw 3", ""},
               {"brenner_lambda.dat", "1:($3-1)", "lubrication 1/h - ln(h)/5 + 0.97128", "lines lw 2 dt 2", ""},
               {"brenner_lambda.dat", "1:($4-1)", "far field 9/8 a/(a+h)", "lines lw 2 dt 3", ""}};
-  f.series.push_back({std::filesystem::relative(ctx.data_dir / "brenner1961_lambda_mp40.csv", dir).string(),
+  f.series.push_back({std::filesystem::relative(ctx.data_dir / "brenner1961_lambda_mp40.csv", ctx.figure_dir()).string(),
                       "1:($2-1)", "40-digit reference (data/)", "points pt 6 ps 1.2", ""});
-  const auto r = make_figure(f);
-  return {std::filesystem::relative(f.png, ctx.report_dir).string(),
-          "lambda - 1 against the gap: the series joins the lubrication limit below h ~ 0.01a and the "
-          "reflection result above h ~ 10a.",
-          r.made, r.message};
+  return draw_figure(ctx, "brenner_lambda.dat", dat, "brenner_lambda.png", f,
+                     "lambda - 1 against the gap: the series joins the lubrication limit below h ~ 0.01a and the "
+                     "reflection result above h ~ 10a.");
 }
 }  // namespace
 

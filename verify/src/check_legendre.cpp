@@ -17,7 +17,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bouncekit/atomic_file.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/gsl.hpp"
 #include "bouncekit/reduced/sweep.hpp"
@@ -110,11 +109,7 @@ CheckResult check_legendre(const CheckContext& ctx) {
   res.items.push_back({"h_min/a at which the model gives beta = 35", h35, NAN, NAN, Compare::report, note});
 
   if (!ctx.report_dir.empty()) {
-    const auto dir = ctx.figure_dir();
-    ensure_directory(dir);
-    write_file_atomic(dir / "legendre_beta.dat", dat);
     Figure f;
-    f.png = dir / "legendre_beta.png";
     f.title = "Legendre's beta fitted to the reduced model against roughness";
     f.xlabel = "h_min / a";
     f.ylabel = "beta";
@@ -122,10 +117,9 @@ CheckResult check_legendre(const CheckContext& ctx) {
     f.key = "top right";
     f.series = {{"legendre_beta.dat", "1:2:3", "reduced model (± std. error)", "yerrorlines lw 2 pt 7", ""},
                 {"", "35", "published beta = 35", "lines lw 2 dt 2 lc rgb 'black'", ""}};
-    const auto r = make_figure(f);
-    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
-                           "beta of the exp(-beta/St*) correlation that best fits the model, per roughness height.",
-                           r.made, r.message});
+    res.figures.push_back(draw_figure(ctx, "legendre_beta.dat", dat, "legendre_beta.png", f,
+                                      "beta of the exp(-beta/St*) correlation that best fits the model, per "
+                                      "roughness height."));
   }
   return res;
 }

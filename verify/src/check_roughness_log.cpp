@@ -15,7 +15,6 @@
 #include <cstdio>
 #include <map>
 
-#include "bouncekit/atomic_file.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/gsl.hpp"
 #include "bouncekit/reduced/sweep.hpp"
@@ -80,11 +79,7 @@ CheckResult check_roughness_log(const CheckContext& ctx) {
                        "inverse proportionality: constant within the 0.5% the theory neglects"});
 
   if (!ctx.report_dir.empty()) {
-    const auto dir = ctx.figure_dir();
-    ensure_directory(dir);
-    write_file_atomic(dir / "roughness_log.dat", dat);
     Figure f;
-    f.png = dir / "roughness_log.png";
     f.title = "eps against ln h_min: reduced model and linear fits (cf. paper Fig. 23)";
     f.xlabel = "h_min / a";
     f.ylabel = "eps";
@@ -96,9 +91,8 @@ CheckResult check_roughness_log(const CheckContext& ctx) {
       f.series.push_back({"roughness_log.dat", "1:2", t, "points pt 7 ps 0.8", "index " + std::to_string(i)});
       f.series.push_back({"roughness_log.dat", "1:3", "", "lines lw 1 lc rgb 'gray'", "index " + std::to_string(i)});
     }
-    const auto r = make_figure(f);
-    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
-                           "eps is linear in ln h_min, with slope * St constant.", r.made, r.message});
+    res.figures.push_back(draw_figure(ctx, "roughness_log.dat", dat, "roughness_log.png", f,
+                                      "eps is linear in ln h_min, with slope * St constant."));
   }
   return res;
 }

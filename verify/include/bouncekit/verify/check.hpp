@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+namespace bouncekit {
+struct Figure;
+}
+
 namespace bouncekit::verify {
 
 enum class Compare {
@@ -54,6 +58,12 @@ struct Check {
   std::string name, title;
   std::function<CheckResult(const CheckContext&)> run;
 };
+
+// A check's figure: writes `data` as ctx.figure_dir()/data_file, points the
+// figure at ctx.figure_dir()/png_name and draws it. Returns the reference for
+// the report. Call only when ctx.report_dir is set.
+FigureRef draw_figure(const CheckContext& ctx, const std::string& data_file, const std::string& data,
+                      const std::string& png_name, Figure fig, const std::string& caption);
 
 const std::vector<Check>& all_checks();
 std::filesystem::path default_data_dir();  // $BOUNCEKIT_DATA or the source tree's data/
