@@ -51,7 +51,8 @@ std::vector<double> parse_range(const std::string& spec, const std::string& flag
       const double f = n == 1 ? 0.0 : double(i) / double(n - 1);
       out.push_back(log ? std::exp(std::log(lo) + f * (std::log(hi) - std::log(lo))) : lo + f * (hi - lo));
     }
-    out.back() = n == 1 ? lo : hi;  // ends exactly as written
+    out.front() = lo;  // both ends exactly as written (exp(log(lo)) need not be lo)
+    out.back() = n == 1 ? lo : hi;
   } else {
     std::stringstream ss(spec);
     for (std::string item; std::getline(ss, item, ',');) out.push_back(parse_number(item, flag, spec));
