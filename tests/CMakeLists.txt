@@ -1,1 +1,80 @@
-# tests: filled next
+# The automated test suite: one Boost.Test executable per area, each a ctest
+# test named unit.* or regression.* and labelled unit, regression or cli.
+#   ctest --test-dir build -L unit        (fast, < 20 s)
+#   ctest --test-dir build -L regression
+#   ctest --test-dir build -L cli
+#   ctest --test-dir build -L validation  (the verify checks and the report)
+# Linking Boost::unit_test_framework brings the DYN_LINK define with it (do not add it here).
+
+set(BOUNCEKIT_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
+
+# What every test executable shares: the helpers in common/, the data dir,
+# and -Wno-restrict for GCC 12 only: a false positive in libstdc++'s string
+# operator+ inlined into Boost.Test's data-driven test-case names (GCC PR 105329).
+# The library targets keep the full warning set.
+function(bouncekit_test_common target)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  target_compile_definitions(${target} PRIVATE BOUNCEKIT_TEST_DATA_DIR="${BOUNCEKIT_TEST_DATA_DIR}")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
+endfunction()
+
+# bouncekit_test(<ctest name> SOURCE <file> LABELS <labels...> LIBS <targets...> [TIMEOUT s])
+function(bouncekit_test name)
+  cmake_parse_arguments(T "" "SOURCE;TIMEOUT" "LABELS;LIBS" ${ARGN})
+  string(REPLACE "." "_" target "test_${name}")
+  add_executable(${target} ${T_SOURCE})
+  target_link_libraries(${target} PRIVATE ${T_LIBS} Boost::unit_test_framework bouncekit_warnings)
+  bouncekit_test_common(${target})
+  add_test(NAME ${name} COMMAND ${target} --log_level=message --report_level=short)
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 60)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  set(BOUNCEKIT_LAST_TEST_TARGET ${target} PARENT_SCOPE)
+endfunction()
+
+# --- unit: one library area each -------------------------------------------
+bouncekit_test(unit.brenner SOURCE unit/test_brenner.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.added_mass SOURCE unit/test_added_mass.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.cvode SOURCE unit/test_cvode.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.sphere_wall SOURCE unit/test_sphere_wall.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.dimensional SOURCE unit/test_dimensional.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.sweep SOURCE unit/test_sweep.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.core SOURCE unit/test_core.cpp LABELS unit LIBS bouncekit_core)
+
+# --- regression: whole-model behaviour ---------------------------------------
+bouncekit_test(regression.physics SOURCE regression/test_physics.cpp LABELS regression
+               LIBS bouncekit_reduced bouncekit_core)
+# The independent implementation (GSL rk8pd + our own long-double series):
+# one ctest entry per density ratio so that ctest -j spreads the work.
+add_executable(test_regression_independent_model regression/test_independent_model.cpp)
+target_link_libraries(test_regression_independent_model
+  PRIVATE bouncekit_reduced bouncekit_core GSL::gsl Boost::unit_test_framework bouncekit_warnings)
+bouncekit_test_common(test_regression_independent_model)
+foreach(part own_lambda R1_5 R3 R8)
+  add_test(NAME regression.independent_model.${part}
+           COMMAND test_regression_independent_model --run_test=independent_model/${part} --log_level=message
+                   --report_level=short)
+  set_tests_properties(regression.independent_model.${part} PROPERTIES LABELS regression TIMEOUT 90)
+endforeach()
+
+# --- cli: the built executable ------------------------------------------------
+bouncekit_test(regression.cli SOURCE regression/test_cli.cpp LABELS "regression;cli"
+               LIBS bouncekit_reduced bouncekit_core nlohmann_json::nlohmann_json)
+target_compile_definitions(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE BOUNCEKIT_EXE="$<TARGET_FILE:bouncekit>")
+add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
+
+# --- validation: every verify check is also a ctest test ----------------------
+# `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
+# (the tolerances and their reasons live with each check in verify/src/).
+foreach(check brenner added-mass roughness-log legendre)
+  add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
+  set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
+endforeach()
+# The report (the README's main job) is written and says every check passed.
+add_test(NAME validation.report COMMAND bouncekit report --out ${CMAKE_BINARY_DIR}/test-report)
+set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "every check passed")

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bouncekit/error.hpp"
+#include "bouncekit/format.hpp"
 #include "bouncekit/reduced/gsl.hpp"
 
 namespace bouncekit::reduced {
@@ -88,7 +89,7 @@ double brenner_series(double gap, std::int64_t* terms_out) {
     // Past k alpha ~ 2 the terms fall geometrically (ratio -> e^{-2 alpha});
     // stop when the geometric tail bound is below 1e-17 of the sum.
     if (ka > 2.0 && term < 1e-17 * sum.value() * (1.0 - decay)) break;
-    if (n > 400'000'000) throw NumericalError("Brenner series did not converge at gap/a = " + std::to_string(gap));
+    if (n > 400'000'000) throw NumericalError("Brenner series did not converge at gap/a = " + fmt_g(gap));
   }
   if (terms_out) *terms_out = n;
   return 4.0 / 3.0 * sh * sum.value();
@@ -96,7 +97,7 @@ double brenner_series(double gap, std::int64_t* terms_out) {
 
 BrennerValue brenner(double gap) {
   if (!std::isfinite(gap) || gap < kMinGap)
-    throw InputError("gap/a = " + std::to_string(gap) + " outside accepted range [1e-14, inf)");
+    throw InputError("gap/a = " + fmt_g(gap) + " outside accepted range [1e-14, inf)");
   const double asym = brenner_asymptote(gap);
   if (gap < kAsymptoteBelow) return {asym, asym, 0};
   std::int64_t terms = 0;

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "bouncekit/error.hpp"
+#include "bouncekit/format.hpp"
 #include "bouncekit/toml_input.hpp"
 
 namespace bouncekit::reduced {
@@ -64,12 +65,12 @@ DimensionalCase load_case(const std::filesystem::path& file) {
   r.reject_unknown_keys();
 
   if (!(c.rho_p > c.rho_f))
-    throw InputError(r.where("rho_p") + ": rho_p = " + std::to_string(c.rho_p) + " must exceed rho_f = " +
-                     std::to_string(c.rho_f) + " (the sphere must settle toward the wall)");
+    throw InputError(r.where("rho_p") + ": rho_p = " + fmt_g(c.rho_p) + " must exceed rho_f = " +
+                     fmt_g(c.rho_f) + " (the sphere must settle toward the wall)");
   if (!(c.h_min < c.h0))
-    throw InputError(r.where("h_min") + ": h_min must be in (0, h0) with h0 = " + std::to_string(c.h0));
+    throw InputError(r.where("h_min") + ": h_min must be in (0, h0) with h0 = " + fmt_g(c.h0));
   if (c.h_min / c.radius() < kMinContactGap)
-    throw InputError(r.where("h_min") + ": h_min must be >= 1e-10 a = " + std::to_string(kMinContactGap * c.radius()));
+    throw InputError(r.where("h_min") + ": h_min must be >= 1e-10 a = " + fmt_g(kMinContactGap * c.radius()));
   return c;
 }
 

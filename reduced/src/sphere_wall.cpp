@@ -6,18 +6,14 @@
 #include <string>
 
 #include "bouncekit/error.hpp"
+#include "bouncekit/format.hpp"
 #include "bouncekit/reduced/brenner.hpp"
 #include "bouncekit/reduced/cvode.hpp"
 
 namespace bouncekit::reduced {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(8);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return fmt_g(v); }
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw InputError(what);
@@ -130,7 +126,8 @@ SphereWallResult simulate(const SphereWallParams& p) {
 
   // Time limit: far beyond any physical approach (Stokes drainage brings the
   // gap down by e per unit time), so hitting it means something is wrong.
-  const double t_limit = 1e3 * (p.h0 + 50.0) * (1.0 + p.St_t) * p.bounces;
+  const double t_approach = 1e3 * (p.h0 + 50.0) * (1.0 + p.St_t);  // per bounce; also CVODE's tout
+  const double t_limit = t_approach * p.bounces;
   double V_inf = std::max(0.0, -y0[1]);
   double camera_deadline = -1.0;
   int contacts = 0;
@@ -146,7 +143,7 @@ SphereWallResult simulate(const SphereWallParams& p) {
                            " by t = " + num(ode.t()) + " (h = " + num(ode.y()[0]) + ", U = " + num(ode.y()[1]) +
                            "); St_t = " + num(p.St_t) + ", hmin = " + num(p.h_min));
     }
-    const auto status = ode.step(t_limit * 2.0);
+    const auto status = ode.step(2.0 * t_approach);  // independent of p.bounces: same steps for bounce 1
     const double t = ode.t(), h = ode.y()[0], U = ode.y()[1];
     if (!std::isfinite(h) || !std::isfinite(U))
       throw NumericalError("reduced model: non-finite state at t = " + num(t));
@@ -183,7 +180,7 @@ SphereWallResult simulate(const SphereWallParams& p) {
       rhs_before_reinit += ode.num_rhs_evals();
       ode.reinit(t, yplus);
       record(t, yplus[0], yplus[1]);
-      if (!std::isnan(p.camera_dt)) camera_deadline = t + p.camera_dt;
+      if (!std::isnan(p.camera_dt) && contacts <= p.bounces) camera_deadline = t + p.camera_dt;
       awaiting_apex = p.gravity > 0.0;  // without gravity nothing brings the sphere back: no apex
       if (!awaiting_apex) out.bounces.push_back(current);
     } else if (info[1] != 0 && awaiting_apex) {
@@ -218,7 +215,10 @@ SphereWallResult simulate(const SphereWallParams& p) {
       if (std::isfinite(before) && std::isfinite(after) && before != 0.0) b.e_camera = after / std::abs(before);
     }
   }
-  if (out.bounces.size() > std::size_t(p.bounces)) out.bounces.resize(p.bounces);  // extras seen while waiting for the camera
+  if (out.bounces.size() > std::size_t(p.bounces)) {
+    out.bounces.resize(p.bounces);  // extras seen while waiting for the camera
+    out.at_rest = !out.bounces.back().rebound;  // at_rest describes the last reported bounce
+  }
   out.steps = steps_before_reinit + ode.num_steps();
   out.rhs_evals = rhs_before_reinit + ode.num_rhs_evals();
   return out;

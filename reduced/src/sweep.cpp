@@ -54,6 +54,7 @@ std::vector<double> parse_range(const std::string& spec, const std::string& flag
     out.front() = lo;  // both ends exactly as written (exp(log(lo)) need not be lo)
     out.back() = n == 1 ? lo : hi;
   } else {
+    if (spec.back() == ',') throw InputError(flag + " '" + spec + "': trailing comma" + form);
     std::stringstream ss(spec);
     for (std::string item; std::getline(ss, item, ',');) out.push_back(parse_number(item, flag, spec));
   }
