@@ -25,8 +25,9 @@ struct ReducedOptions {
   std::optional<std::string> added_mass;
   std::optional<int> bounces;
   std::string case_file, csv, plot;
-  bool json = false;
+  bool json = false, gradient = false, history = false;
   double rtol = 1e-10;
+  std::optional<double> history_tmin, history_tmax;
 };
 
 // h(t) and U(t) in two panels, from the trajectory CSV beside the PNG.
@@ -71,8 +72,17 @@ Runner add_reduced(CLI::App& app) {
   auto* ed = cmd->add_option("--edc", o->edc, "dry coefficient of restitution, [0, 1]");
   auto* h0 = cmd->add_option("--h0", o->h0, "initial gap in units of a (default 20)");
   auto* cs = cmd->add_option("--case", o->case_file, "dimensional case file (TOML, SI or CGS)");
-  cmd->add_option("--added-mass", o->added_mass, "added-mass form: fit (eq 5.4, default) | milne-thomson | constant")
-      ->check(CLI::IsMember({"fit", "milne-thomson", "constant"}));
+  cmd->add_option("--added-mass", o->added_mass,
+                  "added-mass form: fit (eq 5.4, default) | milne-thomson | constant | exact (image series)")
+      ->check(CLI::IsMember(added_mass_names()));
+  cmd->add_flag("--added-mass-gradient", o->gradient,
+                "include the -1/2 m_f C_M'(h) U^2 force of the position-dependent added mass");
+  cmd->add_flag("--history", o->history,
+                "include the isolated-sphere Basset history force (its wall correction is unknown)");
+  cmd->add_option("--history-tmin", o->history_tmin, "shortest lag of the fitted history kernel, a/V_t (default 0.1 hmin)")
+      ->check(CLI::Range(1e-14, 1e6));
+  cmd->add_option("--history-tmax", o->history_tmax, "longest lag of the fitted history kernel, a/V_t (default: run length estimate)")
+      ->check(CLI::Range(1e-12, 1e9));
   cmd->add_option("--bounces", o->bounces, "number of bounces to follow (default 1)")->check(CLI::Range(1, 1000));
   cmd->add_option("--camera-dt", o->camera_dt, "dimensional mode: camera interval for e_dt, seconds (default 1e-3)")
       ->check(CLI::Range(1e-9, 1e3));
@@ -110,6 +120,12 @@ Runner add_reduced(CLI::App& app) {
       p.rtol = o->rtol;
       p.record_trajectory = !o->csv.empty() || !o->plot.empty();
     }
+    if ((o->history_tmin || o->history_tmax) && !o->history)
+      throw InputError("--history-tmin/--history-tmax need --history");
+    p.added_mass_gradient = o->gradient;
+    p.history.enabled = o->history;
+    if (o->history_tmin) p.history.t_min = *o->history_tmin;
+    if (o->history_tmax) p.history.t_max = *o->history_tmax;
     p.validate();
     const SphereWallResult r = simulate(p);
 
@@ -124,7 +140,16 @@ Runner add_reduced(CLI::App& app) {
     if (!o->plot.empty()) plot_trajectory(o->plot, csv, u.time, u.length, u.velocity);
 
     if (o->json) std::cout << (dc ? result_json(*dc, p, r) : result_json(p, r)).dump(2) << "\n";
-    else print_table(r, bool(dc), Vt, T, u.velocity);
+    else {
+      print_table(r, bool(dc), Vt, T, u.velocity);
+      if (p.added_mass_gradient) std::printf("added-mass gradient term -1/2 m_f C_M'(h) U^2: included\n");
+      if (r.history.used)
+        std::printf("history force: %d exponentials, B = %.6g, kernel fitted on lags [%.3g, %.3g] a/V_t, max rel. "
+                    "error %.2g there and %.2g over this run's lags [%.3g, %.3g]\nnote: %s\n",
+                    r.history.terms, r.history.coefficient, r.history.t_min, r.history.t_max,
+                    r.history.kernel_error_fit, r.history.kernel_error_run, r.history.t_min, r.t_final,
+                    kHistoryWallNote);
+    }
     return 0;
   };
 }

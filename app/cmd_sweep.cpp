@@ -22,6 +22,7 @@ struct SweepOptions {
   std::string St = "10:1000:20log", hmin = "1e-5:1e-2:7log", csv, plot_dir, added_mass = "fit";
   double rho_ratio = NAN, edc = NAN, h0 = 20.0, rtol = 1e-10;
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+  bool gradient = false, history = false;
 };
 
 SphereWallParams base_params(const SweepOptions& o) {
@@ -33,6 +34,8 @@ SphereWallParams base_params(const SweepOptions& o) {
   p.h0 = o.h0;
   p.added_mass.model = parse_added_mass(o.added_mass);
   p.rtol = o.rtol;
+  p.added_mass_gradient = o.gradient;
+  p.history.enabled = o.history;
   return p;
 }
 }  // namespace
@@ -45,8 +48,10 @@ Runner add_sweep(CLI::App& app, const std::string& command_line) {
   cmd->add_option("--rho-ratio", o->rho_ratio, "density ratio rho_p/rho_f, > 1")->required();
   cmd->add_option("--edc", o->edc, "dry coefficient of restitution, [0, 1]")->required();
   cmd->add_option("--h0", o->h0, "initial gap / a")->capture_default_str();
-  cmd->add_option("--added-mass", o->added_mass, "fit | milne-thomson | constant")
-      ->check(CLI::IsMember({"fit", "milne-thomson", "constant"}))->capture_default_str();
+  cmd->add_option("--added-mass", o->added_mass, "fit | milne-thomson | constant | exact")
+      ->check(CLI::IsMember(added_mass_names()))->capture_default_str();
+  cmd->add_flag("--added-mass-gradient", o->gradient, "include the -1/2 m_f C_M'(h) U^2 force");
+  cmd->add_flag("--history", o->history, "include the isolated-sphere Basset force (wall correction unknown)");
   cmd->add_option("--csv", o->csv, "output CSV, one row per run")->required();
   cmd->add_option("--plot-dir", o->plot_dir, "write the figures (PNG + .dat + .gp) here");
   cmd->add_option("--jobs", o->jobs, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
@@ -62,6 +67,7 @@ Runner add_sweep(CLI::App& app, const std::string& command_line) {
     progress.finish();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_sweep_csv(o->csv, rows, base, command_line);
+    if (base.history.enabled) std::fprintf(stderr, "sweep: note: %s\n", kHistoryWallNote);
     std::fprintf(stderr, "sweep: %zu runs in %.2f s (%.0f runs/s, %d threads) -> %s\n", rows.size(), secs,
                  double(rows.size()) / secs, o->jobs, o->csv.c_str());
     if (!o->plot_dir.empty()) {

@@ -4,6 +4,8 @@ add_library(bouncekit_reduced
   src/cvode.cpp
   src/brenner.cpp
   src/added_mass.cpp
+  src/added_mass_exact.cpp
+  src/history.cpp
   src/sphere_wall.cpp
   src/dimensional.cpp
   src/sweep.cpp

@@ -3,11 +3,12 @@
 #include <cmath>
 
 #include "bouncekit/error.hpp"
+#include "bouncekit/reduced/added_mass_exact.hpp"
 
 namespace bouncekit::reduced {
 
 const std::vector<std::string>& added_mass_names() {
-  static const std::vector<std::string> names{"fit", "milne-thomson", "constant"};
+  static const std::vector<std::string> names{"fit", "milne-thomson", "constant", "exact"};
   return names;
 }
 
@@ -15,7 +16,8 @@ AddedMassModel parse_added_mass(std::string_view name) {
   if (name == "fit") return AddedMassModel::fit;
   if (name == "milne-thomson") return AddedMassModel::milne_thomson;
   if (name == "constant") return AddedMassModel::constant;
-  throw InputError("added mass '" + std::string(name) + "' is not one of fit, milne-thomson, constant");
+  if (name == "exact") return AddedMassModel::exact;
+  throw InputError("added mass '" + std::string(name) + "' is not one of fit, milne-thomson, constant, exact");
 }
 
 std::string to_string(AddedMassModel m) {
@@ -23,6 +25,7 @@ std::string to_string(AddedMassModel m) {
     case AddedMassModel::fit: return "fit";
     case AddedMassModel::milne_thomson: return "milne-thomson";
     case AddedMassModel::constant: return "constant";
+    case AddedMassModel::exact: return "exact";
   }
   return "?";
 }
@@ -35,6 +38,7 @@ double AddedMass::value(double gap) const {
       return 0.5 * (1.0 + 0.375 * r * r * r);
     }
     case AddedMassModel::constant: return 0.5;
+    case AddedMassModel::exact: return ExactAddedMassTable::instance().value(gap);
   }
   return 0.5;
 }
@@ -47,6 +51,20 @@ double AddedMass::slope(double gap) const {
       return -0.5 * 0.375 * 3.0 * r * r * r * r;
     }
     case AddedMassModel::constant: return 0.0;
+    case AddedMassModel::exact: return ExactAddedMassTable::instance().slope(gap);
+  }
+  return 0.0;
+}
+
+double AddedMass::curvature(double gap) const {
+  switch (model) {
+    case AddedMassModel::fit: return 0.5 * 1.591 * 3.887 * 4.887 * std::pow(1.917 + gap, -5.887);
+    case AddedMassModel::milne_thomson: {
+      const double r = 1.0 / (1.0 + gap);
+      return 0.5 * 0.375 * 12.0 * r * r * r * r * r;
+    }
+    case AddedMassModel::constant: return 0.0;
+    case AddedMassModel::exact: return ExactAddedMassTable::instance().curvature(gap);
   }
   return 0.0;
 }

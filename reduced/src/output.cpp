@@ -27,7 +27,9 @@ json to_json(const SphereWallParams& p) {
           {"U0", p.initial_velocity()},
           {"added_mass", to_string(p.added_mass.model)},
           {"bounces", p.bounces},
-          {"rtol", p.rtol}};
+          {"rtol", p.rtol},
+          {"added_mass_gradient", p.added_mass_gradient},
+          {"history", p.history.enabled}};
 }
 
 json to_json(const Bounce& b) {
@@ -51,12 +53,23 @@ json result_json(const SphereWallParams& p, const SphereWallResult& r) {
   j["units"] = "lengths / a, velocities / V_t, time / (a / V_t)";
   j["parameters"] = to_json(p);
   j["St_t"] = p.St_t;
-  const json first = to_json(r.bounces.front());  // a named object: items() must not outlive it
-  for (auto& [k, v] : first.items()) j[k] = v;
+  if (!r.bounces.empty()) {
+    const json first = to_json(r.bounces.front());  // a named object: items() must not outlive it
+    for (auto& [k, v] : first.items()) j[k] = v;
+  }
   j["at_rest"] = r.at_rest;
   j["bounces"] = json::array();
   for (const auto& x : r.bounces) j["bounces"].push_back(to_json(x));
   j["cvode_steps"] = r.steps;
+  if (r.history.used)
+    j["history"] = {{"terms", r.history.terms},
+                    {"coefficient_B", r.history.coefficient},
+                    {"kernel_t_min", r.history.t_min},
+                    {"kernel_t_max", r.history.t_max},
+                    {"kernel_max_rel_error_fit_range", r.history.kernel_error_fit},
+                    {"kernel_max_rel_error_run", r.history.kernel_error_run},
+                    {"t_final", r.t_final},
+                    {"note", kHistoryWallNote}};
   return j;
 }
 
@@ -87,8 +100,10 @@ json result_json(const DimensionalCase& c, const SphereWallParams& p, const Sphe
     o["Re"] = c.rho_f * b.V_inf * Vt * c.d / c.mu;
     return o;
   };
-  const json first = dim(r.bounces.front());
-  for (auto& [k, v] : first.items()) j[k] = v;
+  if (!r.bounces.empty()) {
+    const json first = dim(r.bounces.front());
+    for (auto& [k, v] : first.items()) j[k] = v;
+  }
   j["at_rest"] = r.at_rest;
   j["bounces"] = json::array();
   for (const auto& x : r.bounces) j["bounces"].push_back(dim(x));
@@ -124,6 +139,7 @@ void write_sweep_csv(const std::filesystem::path& file, const std::vector<SweepR
   o << "# command: " << command_line << "\n";
   o << "# parameters: " << to_json(base).dump() << "\n";
   o << "# units: lengths / a, velocities / V_t, time / (a/V_t); St_t = rho_p V_t d/(9 mu)\n";
+  if (base.history.enabled) o << "# note: " << kHistoryWallNote << "\n";
   for (std::size_t i = 0; i < sweep_columns().size(); ++i) o << (i ? "," : "") << sweep_columns()[i];
   o << '\n';
   for (const auto& r : rows) {

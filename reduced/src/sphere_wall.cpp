@@ -53,15 +53,67 @@ void SphereWallParams::validate() const {
   require(std::isnan(camera_dt) || camera_dt > 0.0, "camera dt must be > 0 (got " + num(camera_dt) + ")");
   require(rtol >= 1e-14 && rtol <= 1e-3, "rtol must be in [1e-14, 1e-3] (got " + num(rtol) + ")");
   require(std::isfinite(gravity) && gravity >= 0.0, "gravity factor must be finite and >= 0");
+  if (t_end) require(std::isfinite(*t_end) && *t_end > 0.0, "t_end must be finite and > 0 (got " + num(*t_end) + ")");
+  if (history.enabled) {
+    require(std::isnan(history.t_min) || (std::isfinite(history.t_min) && history.t_min > 0.0),
+            "history-tmin must be finite and > 0 (got " + num(history.t_min) + ")");
+    require(std::isnan(history.t_max) || (std::isfinite(history.t_max) && history.t_max > 0.0 && history.t_max <= 1e9),
+            "history-tmax must be in (0, 1e9] (got " + num(history.t_max) + ")");
+    require(history.nodes_per_decade >= 1.0 && history.nodes_per_decade <= 10.0,
+            "history nodes per decade must be in [1, 10] (got " + num(history.nodes_per_decade) + ")");
+  }
 }
 
 double SphereWallParams::initial_velocity() const {
   return U0 ? *U0 : -gravity / (wall_drag ? brenner(h0).lambda : 1.0);
 }
 
-double sphere_wall_acceleration(const SphereWallParams& p, double h, double U) {
-  const double lam = p.wall_drag ? BrennerTable::instance().lambda(h) : 1.0;
-  return -(p.gravity + lam * U) / (p.St_t * (1.0 + p.added_mass.value(h) / p.rho_ratio));
+namespace {
+// Force and "mass" of the model at (h, U): m dU/dt = F - B (history integral).
+struct Terms {
+  double F, dF_dh, dF_dU, m, dm_dh;
+};
+Terms terms_at(const SphereWallParams& p, const BrennerTable& table, double h, double U, bool derivatives) {
+  const double inv_R = 1.0 / p.rho_ratio;
+  double lam = 1.0, dlam = 0.0;
+  if (p.wall_drag) table.lambda_and_slope(h, lam, dlam);
+  Terms t{};
+  t.m = p.St_t * (1.0 + p.added_mass.value(h) * inv_R);
+  t.F = -(p.gravity + lam * U);
+  double cm1 = 0.0;
+  if (p.added_mass_gradient || derivatives) cm1 = p.added_mass.slope(h);
+  const double k = 0.5 * p.St_t * inv_R;  // (St_t / 2R) C_M' U^2
+  if (p.added_mass_gradient) t.F -= k * cm1 * U * U;
+  if (derivatives) {
+    t.dm_dh = p.St_t * cm1 * inv_R;
+    t.dF_dh = -dlam * U;
+    t.dF_dU = -lam;
+    if (p.added_mass_gradient) {
+      t.dF_dh -= k * p.added_mass.curvature(h) * U * U;
+      t.dF_dU -= 2.0 * k * cm1 * U;
+    }
+  }
+  return t;
+}
+
+double run_time_estimate(const SphereWallParams& p) {
+  const double U0 = std::abs(p.initial_velocity());
+  return 4.0 * (p.h0 / std::max(U0, 0.05) + p.St_t * (1.0 + 0.5 / p.rho_ratio) + 10.0);
+}
+}  // namespace
+
+double sphere_wall_acceleration(const SphereWallParams& p, double h, double U, double history_integral) {
+  const Terms t = terms_at(p, BrennerTable::instance(), h, U, false);
+  const double B = p.history.enabled ? history_coefficient(p.St_t, p.rho_ratio) : 0.0;
+  return (t.F - B * history_integral) / t.m;
+}
+
+HistoryKernel history_kernel_for(const SphereWallParams& p) {
+  const double t_min = std::isnan(p.history.t_min) ? 0.1 * p.h_min : p.history.t_min;
+  const double t_max = !std::isnan(p.history.t_max) ? p.history.t_max : (p.t_end ? *p.t_end : run_time_estimate(p));
+  if (!(t_max > t_min))
+    throw InputError("history: kernel range needs t_min < t_max (got " + num(t_min) + ", " + num(t_max) + ")");
+  return fit_history_kernel(t_min, t_max, p.history.nodes_per_decade);
 }
 
 SphereWallResult simulate(const SphereWallParams& p) {
@@ -69,27 +121,45 @@ SphereWallResult simulate(const SphereWallParams& p) {
   const BrennerTable& table = BrennerTable::instance();
   const double inv_R = 1.0 / p.rho_ratio;
 
-  // State y = (h, U). A gap below h_min can only appear inside a rejected
-  // trial step; lambda is still defined there down to kMinGap.
+  // State y = (h, U, z_1..z_K): the z_i are the history states (none without
+  // the history force), dz_i/dt = dU/dt - z_i/tau_i.
+  HistoryKernel kernel;
+  if (p.history.enabled) kernel = history_kernel_for(p);
+  const int nz = int(kernel.w.size());
+  const int n = 2 + nz;
+  const double B = p.history.enabled ? history_coefficient(p.St_t, p.rho_ratio) : 0.0;
+  auto history_integral = [&](const double* y) {
+    double I = 0.0;
+    for (int i = 0; i < nz; ++i) I += kernel.w[i] * y[2 + i];
+    return I;
+  };
+
+  // A gap below h_min can only appear inside a rejected trial step; lambda is
+  // still defined there down to kMinGap.
   auto rhs = [&](double, const double* y, double* f) -> int {
     if (!(y[0] > kMinGap) || !std::isfinite(y[1])) return 1;  // recoverable: CVODE cuts the step
-    double lam = 1.0, dlam = 0.0;
-    if (p.wall_drag) table.lambda_and_slope(y[0], lam, dlam);
+    const Terms t = terms_at(p, table, y[0], y[1], false);
     f[0] = y[1];
-    f[1] = -(p.gravity + lam * y[1]) / (p.St_t * (1.0 + p.added_mass.value(y[0]) * inv_R));
+    f[1] = (t.F - B * history_integral(y)) / t.m;
+    for (int i = 0; i < nz; ++i) f[2 + i] = f[1] - y[2 + i] / kernel.tau[i];
     return 0;
   };
   auto jac = [&](double, const double* y, const double*, double* J) -> int {
     if (!(y[0] > kMinGap)) return 1;
-    double lam = 1.0, dlam = 0.0;
-    if (p.wall_drag) table.lambda_and_slope(y[0], lam, dlam);
-    const double m = p.St_t * (1.0 + p.added_mass.value(y[0]) * inv_R);
-    const double dm = p.St_t * p.added_mass.slope(y[0]) * inv_R;
-    const double force = -(p.gravity + lam * y[1]);
-    J[0] = 0.0;                                   // d(dh/dt)/dh
-    J[1] = -dlam * y[1] / m - force * dm / (m * m);  // d(dU/dt)/dh
-    J[2] = 1.0;                                   // d(dh/dt)/dU
-    J[3] = -lam / m;                              // d(dU/dt)/dU
+    const Terms t = terms_at(p, table, y[0], y[1], true);
+    const double force = t.F - B * history_integral(y);
+    std::fill(J, J + std::size_t(n) * std::size_t(n), 0.0);
+    // Row 1 (dU/dt): d/dh, d/dU, d/dz_j.
+    std::vector<double> row(n, 0.0);
+    row[0] = t.dF_dh / t.m - force * t.dm_dh / (t.m * t.m);
+    row[1] = t.dF_dU / t.m;
+    for (int j = 0; j < nz; ++j) row[2 + j] = -B * kernel.w[j] / t.m;
+    J[0 + n * 1] = 1.0;  // d(dh/dt)/dU
+    for (int j = 0; j < n; ++j) {
+      J[1 + n * j] = row[j];
+      for (int i = 0; i < nz; ++i) J[(2 + i) + n * j] = row[j];  // dz_i/dt = dU/dt - z_i/tau_i
+    }
+    for (int i = 0; i < nz; ++i) J[(2 + i) + n * (2 + i)] -= 1.0 / kernel.tau[i];
     return 0;
   };
   // g0: contact (h falls through h_min); g1: apex (U falls through 0);
@@ -98,35 +168,41 @@ SphereWallResult simulate(const SphereWallParams& p) {
   // dU/dt starts at ~0 and never changes sign, V_inf = |U0|, and a root
   // function that is zero at t0 would only confuse the root finder. It is
   // switched on at the first contact, where the integration restarts anyway.
-  std::array<double, 2> y0{p.h0, p.initial_velocity()};
+  std::vector<double> y0(n, 0.0);
+  y0[0] = p.h0;
+  y0[1] = p.initial_velocity();
   const double gravity_scale = std::max(p.gravity, 1e-300) / (p.St_t * (1.0 + p.added_mass.value(p.h0) * inv_R));
   bool track_peak = sphere_wall_acceleration(p, y0[0], y0[1]) < -1e-6 * gravity_scale;
+  std::vector<double> fbuf(n);
   auto roots = [&](double, const double* y, double* g) -> int {
-    double f[2];
-    if (rhs(0.0, y, f) != 0) return 1;
+    if (rhs(0.0, y, fbuf.data()) != 0) return 1;
     g[0] = y[0] - p.h_min;
     g[1] = y[1];
-    g[2] = track_peak ? f[1] : 1.0;
+    g[2] = track_peak ? fbuf[1] : 1.0;
     return 0;
   };
 
-  Cvode ode(2, rhs, 0.0, y0);
-  // Gap errors are held to rtol of h_min; velocity errors to rtol of the
-  // smallest velocity that matters: 1e-3 V_t near the rebound threshold, or
-  // the quasi-static drainage velocity ~ h_min V_t/a when that is smaller.
-  const std::array<double, 2> atol{p.rtol * p.h_min, p.rtol * std::min(1e-3, p.h_min)};
+  Cvode ode(n, rhs, 0.0, y0);
+  // Gap errors are held to rtol of h_min; velocity errors (and the history
+  // states, which are velocities) to rtol of the smallest velocity that
+  // matters: 1e-3 V_t near the rebound threshold, or the quasi-static drainage
+  // velocity ~ h_min V_t/a when that is smaller.
+  std::vector<double> atol(n, p.rtol * std::min(1e-3, p.h_min));
+  atol[0] = p.rtol * p.h_min;
   ode.set_tolerances(p.rtol, atol);
   ode.set_jacobian(jac);
   const std::array<int, 3> dirs{-1, -1, +1};
   ode.set_roots(3, roots, dirs);
   ode.set_max_steps(2'000'000);
+  if (p.t_end) ode.set_stop_time(*p.t_end);
 
   SphereWallResult out;
-  auto record = [&](double t, double h, double U) {
+  auto record = [&](double t, const double* y) {
     if (!p.record_trajectory && std::isnan(p.camera_dt)) return;
-    out.trajectory.push_back({t, h, U, sphere_wall_acceleration(p, h, U)});
+    if (rhs(t, y, fbuf.data()) != 0) fbuf[1] = NAN;
+    out.trajectory.push_back({t, y[0], y[1], fbuf[1]});
   };
-  record(0.0, y0[0], y0[1]);
+  record(0.0, y0.data());
 
   // Time limit: far beyond any physical approach (Stokes drainage brings the
   // gap down by e per unit time), so hitting it means something is wrong.
@@ -140,7 +216,7 @@ SphereWallResult simulate(const SphereWallParams& p) {
 
   while (true) {
     const bool done = !awaiting_apex && contacts >= p.bounces && ode.t() >= camera_deadline;
-    if (done || out.at_rest) break;
+    if (done || out.at_rest || (p.t_end && ode.t() >= *p.t_end)) break;
     if (ode.t() > t_limit) {
       throw NumericalError("reduced model: no " + std::string(awaiting_apex ? "apex" : "contact") +
                            " by t = " + num(ode.t()) + " (h = " + num(ode.y()[0]) + ", U = " + num(ode.y()[1]) +
@@ -150,7 +226,7 @@ SphereWallResult simulate(const SphereWallParams& p) {
     const double t = ode.t(), h = ode.y()[0], U = ode.y()[1];
     if (!std::isfinite(h) || !std::isfinite(U))
       throw NumericalError("reduced model: non-finite state at t = " + num(t));
-    record(t, h, U);
+    record(t, ode.y().data());
     if (U < 0.0) V_inf = std::max(V_inf, -U);
     if (status != Cvode::Status::root) continue;
 
@@ -169,7 +245,12 @@ SphereWallResult simulate(const SphereWallParams& p) {
       current.St_star = p.St_t * (1.0 + 0.5 * inv_R) * V_inf;
       current.eps = current.V_rebound / V_inf;
       current.eps_over_edc = p.e_dc > 0.0 ? current.eps / p.e_dc : 0.0;
-      const std::array<double, 2> yplus{p.h_min, current.V_rebound};
+      // The jump U- -> U+ is an impulsive acceleration: every history state
+      // z_i gains Delta U (history.hpp).
+      std::vector<double> yplus(ode.y().begin(), ode.y().end());
+      yplus[0] = p.h_min;
+      yplus[1] = current.V_rebound;
+      for (int i = 0; i < nz; ++i) yplus[2 + i] += current.V_rebound - U;
       if (current.V_rebound <= 0.0) {
         // e_dc = 0: the particle stops dead on its roughness.
         current.rebound = false;
@@ -182,7 +263,7 @@ SphereWallResult simulate(const SphereWallParams& p) {
       steps_before_reinit += ode.num_steps();
       rhs_before_reinit += ode.num_rhs_evals();
       ode.reinit(t, yplus);
-      record(t, yplus[0], yplus[1]);
+      record(t, yplus.data());
       if (!std::isnan(p.camera_dt)) camera_deadline = t + p.camera_dt;
       awaiting_apex = p.gravity > 0.0;  // without gravity nothing brings the sphere back: no apex
       if (!awaiting_apex) out.bounces.push_back(current);
@@ -221,6 +302,18 @@ SphereWallResult simulate(const SphereWallParams& p) {
   if (out.bounces.size() > std::size_t(p.bounces)) out.bounces.resize(p.bounces);  // extras seen while waiting for the camera
   out.steps = steps_before_reinit + ode.num_steps();
   out.rhs_evals = rhs_before_reinit + ode.num_rhs_evals();
+  out.t_final = ode.t();
+  if (p.history.enabled) {
+    out.history.used = true;
+    out.history.terms = nz;
+    out.history.coefficient = B;
+    out.history.t_min = kernel.t_min;
+    out.history.t_max = kernel.t_max;
+    out.history.kernel_error_fit = kernel.max_rel_error(kernel.t_min, kernel.t_max, 1000);
+    out.history.kernel_error_run =
+        out.t_final > kernel.t_min ? kernel.max_rel_error(kernel.t_min, out.t_final, 1000) : 0.0;
+    out.history.kernel_at_zero = kernel.at_zero();
+  }
   return out;
 }
 

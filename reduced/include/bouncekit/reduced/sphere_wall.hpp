@@ -10,6 +10,18 @@
 //
 //   dh/dt = U,   dU/dt = -(1 + lambda(h) U) / (St_t (1 + C_M(h) rho_f/rho_p)).
 //
+// Options (both off by default, i.e. eq 5.5 as the paper writes it):
+//  * added_mass_gradient: the Lagrangian L = 1/2 (m_p + m_f C_M(h)) U^2 - V(h)
+//    gives d/dt[(m_p + m_f C_M) U] - 1/2 m_f C_M'(h) U^2 = F, i.e.
+//      (m_p + m_f C_M) dU/dt = F - 1/2 m_f C_M'(h) U^2,
+//    which eq 5.5 leaves out. Dividing by 6 pi mu a V_t (m_p V_t/(6 pi mu a^2) = St_t):
+//      St_t (1 + C_M/R) dU/dt = -(gravity + lambda U) - (St_t/(2R)) C_M'(h) U^2.
+//    C_M' < 0, so the term pushes away from the wall whichever way the sphere
+//    moves: it conserves 1/2 M(h) U^2, slowing the approach and speeding the rebound.
+//  * history: the isolated-sphere Basset force, -B ∫ U'(tau)(t - tau)^(-1/2) dtau
+//    with B = 3 sqrt(St_t/(2 pi R)), as K extra states (history.hpp). Its wall
+//    correction is unknown.
+//
 // lambda is Brenner's series (eq 5.6) and C_M one of the added-mass forms.
 // Contact is the root h = h_min; there U+ = -e_dc U- (the dry restitution of
 // the roughness asperities) and the integration restarts.
@@ -25,6 +37,7 @@
 #include <vector>
 
 #include "bouncekit/reduced/added_mass.hpp"
+#include "bouncekit/reduced/history.hpp"
 
 namespace bouncekit::reduced {
 
@@ -32,6 +45,21 @@ namespace bouncekit::reduced {
 // drainage velocity (~ h_min V_t) is lost in the round-off of 1 + lambda U;
 // physically 1e-10 a is already sub-atomic for any sphere in these studies.
 inline constexpr double kMinContactGap = 1e-10;
+
+struct HistoryOptions {
+  bool enabled = false;
+  // Range of lags over which the kernel t^(-1/2) is fitted (units a/V_t).
+  // NaN: t_min = 0.1 h_min (the drainage time scale of the last gap), and
+  // t_max = t_end if given, else 4 (h0/max(|U0|, 0.05) + St_t (1 + 1/(2R)) + 10),
+  // which covers the approach and the rebound to the apex.
+  double t_min = std::numeric_limits<double>::quiet_NaN();
+  double t_max = std::numeric_limits<double>::quiet_NaN();
+  double nodes_per_decade = 3.0;
+};
+
+inline constexpr const char* kHistoryWallNote =
+    "history force: isolated-sphere Basset kernel; its wall correction is unknown (paper §5.3), so near the wall "
+    "this term is a model assumption, not a result";
 
 struct SphereWallParams {
   double St_t = 0.0;       // terminal-velocity Stokes number, > 0
@@ -51,6 +79,10 @@ struct SphereWallParams {
   // buoyancy-corrected weight (1: eq 5.5, 0: none).
   bool wall_drag = true;
   double gravity = 1.0;
+  bool added_mass_gradient = false;  // the -1/2 m_f C_M' U^2 term (see above)
+  HistoryOptions history;
+  // Stop at this time (closed-form checks). The run may then end before any contact.
+  std::optional<double> t_end;
 
   void validate() const;  // throws InputError naming the parameter and its accepted range
   double initial_velocity() const;
@@ -76,16 +108,32 @@ struct Event {
   double t, h, U;
 };
 
+struct HistoryInfo {
+  bool used = false;
+  int terms = 0;                 // exponentials (extra ODE states)
+  double coefficient = NAN;      // B = 3 sqrt(St_t/(2 pi R))
+  double t_min = NAN, t_max = NAN;
+  double kernel_error_fit = NAN;  // max |K sqrt(t) - 1| over [t_min, t_max]
+  double kernel_error_run = NAN;  // the same over [t_min, t_final], the lags this run used
+  double kernel_at_zero = NAN;    // K(0) = Σ w_i (the exact kernel is infinite there)
+};
+
 struct SphereWallResult {
   std::vector<Bounce> bounces;
   bool at_rest = false;  // the last approach ended at rest on the roughness
   std::vector<TrajectoryPoint> trajectory;  // every internal step, if recorded
   std::vector<Event> events;
   long steps = 0, rhs_evals = 0;
+  double t_final = 0.0;
+  HistoryInfo history;
 };
 
-// The model's right-hand side, shared with the tests: returns dU/dt.
-double sphere_wall_acceleration(const SphereWallParams& p, double h, double U);
+// The model's right-hand side, shared with the tests: returns dU/dt, given
+// the history integral (Σ w_i z_i; 0 without the history force).
+double sphere_wall_acceleration(const SphereWallParams& p, double h, double U, double history_integral = 0.0);
+
+// The kernel simulate() fits for these parameters (history.t_min/t_max resolved).
+HistoryKernel history_kernel_for(const SphereWallParams& p);
 
 SphereWallResult simulate(const SphereWallParams& p);
 
