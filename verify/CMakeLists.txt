@@ -6,6 +6,8 @@ add_library(bouncekit_verify
   src/check_added_mass.cpp
   src/check_roughness_log.cpp
   src/check_legendre.cpp
+  src/check_added_mass_exact.cpp
+  src/check_history.cpp
   src/figures.cpp
   src/report.cpp)
 target_include_directories(bouncekit_verify PUBLIC include)

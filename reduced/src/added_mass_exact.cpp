@@ -83,18 +83,22 @@ ExactAddedMass added_mass_exact(double gap) {
 double added_mass_images(double gap, double tol, std::int64_t max_images, std::int64_t* images) {
   require_gap(gap, "added_mass_images");
   const double d = 1.0 + gap;  // a = 1
-  double s = 0.0, q = 1.0, sum = 1.0;
+  // Sum of the image strengths q_k = m_k/m_0 beyond q_0 = 1, compensated
+  // (Kahan): near contact millions of terms of ~1/k^3 are added.
+  double s = 0.0, q = 1.0, sum = 0.0, carry = 0.0;
   std::int64_t k = 0;
   while (k < max_images) {
     const double f = 2.0 * d - s;  // distance of B's k-th image from A's centre
     q *= 1.0 / (f * f * f);
     s = 1.0 / f;
     ++k;
-    sum += q;
+    const double yk = q - carry, t = sum + yk;
+    carry = (t - sum) - yk;
+    sum = t;
     if (q < tol) break;
   }
   if (images) *images = k;
-  return 1.5 * sum - 1.0;
+  return 0.5 + 1.5 * sum;
 }
 
 ImageField image_field_check(double gap, int images, int quadrature_points) {

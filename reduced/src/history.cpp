@@ -27,6 +27,12 @@ double HistoryKernel::at_zero() const {
   return k;
 }
 
+double HistoryKernel::short_lag_weight_error() const {
+  double I = 0.0;
+  for (std::size_t i = 0; i < w.size(); ++i) I += w[i] * tau[i] * -std::expm1(-t_min / tau[i]);
+  return I / (2.0 * std::sqrt(t_min)) - 1.0;
+}
+
 double HistoryKernel::max_rel_error(double lo, double hi, int samples) const {
   double worst = 0.0;
   for (int j = 0; j < samples; ++j) {
@@ -57,19 +63,28 @@ HistoryKernel fit_history_kernel(double t_min, double t_max, double nodes_per_de
   }
   const double err_trapezoid = k.max_rel_error(t_min, t_max, 400);
 
-  // Least squares on the relative error over log-spaced samples.
-  const int m = int(std::ceil(40.0 * std::log10(t_max / t_min))) + 1;
+  // Least squares on the relative error over log-spaced samples, plus one
+  // heavily weighted row for the short lags: the fitted kernel is finite at 0,
+  // so it must at least carry the right weight ∫_0^t_min t^(-1/2) dt = 2 sqrt(t_min)
+  // there. Without it the missing short-lag weight acts like a spurious added
+  // mass B (2 sqrt(t_min) - ∫_0^t_min K) and dominates the start-up error.
+  const int m = int(std::ceil(40.0 * std::log10(t_max / t_min))) + 2;
+  constexpr double kMomentWeight = 100.0;
   gsl_matrix* X = gsl_matrix_alloc(m, n);
   gsl_vector* y = gsl_vector_alloc(m);
   gsl_vector* c = gsl_vector_alloc(n);
   gsl_matrix* cov = gsl_matrix_alloc(n, n);
   gsl_multifit_linear_workspace* work = gsl_multifit_linear_alloc(m, n);
   if (!X || !y || !c || !cov || !work) throw NumericalError("history kernel: GSL allocation failed");
-  for (int j = 0; j < m; ++j) {
-    const double t = t_min * std::pow(t_max / t_min, double(j) / double(m - 1));
+  for (int j = 0; j < m - 1; ++j) {
+    const double t = t_min * std::pow(t_max / t_min, double(j) / double(m - 2));
     gsl_vector_set(y, j, 1.0);
     for (int i = 0; i < n; ++i) gsl_matrix_set(X, j, i, std::sqrt(t) * std::exp(-t / k.tau[i]));
   }
+  gsl_vector_set(y, m - 1, kMomentWeight);
+  for (int i = 0; i < n; ++i)
+    gsl_matrix_set(X, m - 1, i,
+                   kMomentWeight * k.tau[i] * -std::expm1(-t_min / k.tau[i]) / (2.0 * std::sqrt(t_min)));
   double chisq = 0.0;
   std::size_t rank = 0;
   const int status = gsl_multifit_linear_tsvd(X, y, 1e-13, c, cov, &chisq, &rank, work);

@@ -112,7 +112,8 @@ HistoryKernel history_kernel_for(const SphereWallParams& p) {
   const double t_min = std::isnan(p.history.t_min) ? 0.1 * p.h_min : p.history.t_min;
   const double t_max = !std::isnan(p.history.t_max) ? p.history.t_max : (p.t_end ? *p.t_end : run_time_estimate(p));
   if (!(t_max > t_min))
-    throw InputError("history: kernel range needs t_min < t_max (got " + num(t_min) + ", " + num(t_max) + ")");
+    throw InputError("history kernel range: --history-tmin (t_min = " + num(t_min) + ") must be below --history-tmax (t_max = " +
+                     num(t_max) + ")");
   return fit_history_kernel(t_min, t_max, p.history.nodes_per_decade);
 }
 

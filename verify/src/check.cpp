@@ -61,6 +61,10 @@ const std::vector<Check>& all_checks() {
       {"added-mass", "Added-mass fit (eq 5.4) against Milne-Thomson's form", check_added_mass},
       {"roughness-log", "Slope of eps against ln h_min is inversely proportional to St (§5.3)", check_roughness_log},
       {"legendre", "Legendre's correlation eps/e_dc = exp(-beta/St*) fitted to the model (eq 5.3)", check_legendre},
+      {"added-mass-exact", "Exact image-series added mass against the fit (eq 5.4) and Milne-Thomson", check_added_mass_exact},
+      {"history-startup", "Basset start-up of a released sphere against the closed form", check_history_startup},
+      {"history-kernel", "Exponential-sum approximation of the history kernel", check_history_kernel},
+      {"history-roughness", "Fig. 23 with and without the history force: intercept shift", check_history_roughness},
   };
   return checks;
 }

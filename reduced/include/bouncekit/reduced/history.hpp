@@ -15,7 +15,10 @@
 //
 // Kernel. t^(-1/2) ≈ Σ_i w_i exp(-t/tau_i) with tau_i log-spaced over
 // [t_min/10, 30 t_max] and w_i from a linear least-squares fit of the relative
-// error on [t_min, t_max] (truncated SVD, gsl_multifit_linear_tsvd), started
+// error on [t_min, t_max] (truncated SVD, gsl_multifit_linear_tsvd), with one
+// constraint row that gives the lags below t_min their exact weight
+// ∫_0^t_min t^(-1/2) dt = 2 sqrt(t_min) (else that deficit acts as a spurious
+// added mass of order B sqrt(t_min) and dominates the error), started
 // from the positive weights of the trapezoidal rule for
 // t^(-1/2) = pi^(-1/2) ∫ exp(x/2 - e^x t) dx (Beylkin & Monzón 2010). Each
 // exponential is one ODE state, z_i(t) = ∫_0^t U'(tau) exp(-(t - tau)/tau_i) dtau:
@@ -61,6 +64,8 @@ struct HistoryKernel {
   // max over log-spaced t in [lo, hi] of |K(t) sqrt(t) - 1|.
   double max_rel_error(double lo, double hi, int samples = 2000) const;
   double at_zero() const;  // K(0) = Σ w_i
+  // (∫_0^t_min K dt) / (2 sqrt(t_min)) - 1: the short lags the fit cannot resolve.
+  double short_lag_weight_error() const;
 };
 
 // Fits t^(-1/2) on [t_min, t_max] (0 < t_min < t_max); nodes_per_decade in [1, 10].

@@ -66,5 +66,9 @@ CheckResult check_brenner(const CheckContext&);
 CheckResult check_added_mass(const CheckContext&);
 CheckResult check_roughness_log(const CheckContext&);
 CheckResult check_legendre(const CheckContext&);
+CheckResult check_added_mass_exact(const CheckContext&);
+CheckResult check_history_startup(const CheckContext&);
+CheckResult check_history_kernel(const CheckContext&);
+CheckResult check_history_roughness(const CheckContext&);
 
 }  // namespace bouncekit::verify
