@@ -59,6 +59,10 @@ void SphereWallParams::validate() const {
             "history-tmin must be finite and > 0 (got " + num(history.t_min) + ")");
     require(std::isnan(history.t_max) || (std::isfinite(history.t_max) && history.t_max > 0.0 && history.t_max <= 1e9),
             "history-tmax must be in (0, 1e9] (got " + num(history.t_max) + ")");
+    // Observed: at rtol 1e-12 the error test near contact asks for steps below
+    // the time resolution of t ~ 20 (the fastest history modes have tau ~ 1e-7).
+    require(rtol >= 1e-11, "--rtol must be >= 1e-11 with --history (got " + num(rtol) +
+                               "): tighter, the fastest history modes need steps below the resolution of t");
     require(history.nodes_per_decade >= 1.0 && history.nodes_per_decade <= 10.0,
             "history nodes per decade must be in [1, 10] (got " + num(history.nodes_per_decade) + ")");
   }

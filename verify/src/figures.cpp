@@ -52,7 +52,9 @@ std::vector<FigureOut> sweep_figures(const std::vector<SweepRow>& rows, const re
   ensure_directory(dir);
   std::vector<FigureOut> out;
   const std::string params = "# rho_p/rho_f = " + g(base.rho_ratio) + ", e_dc = " + g(base.e_dc) +
-                             ", added mass " + reduced::to_string(base.added_mass.model) + "\n";
+                             ", added mass " + reduced::to_string(base.added_mass.model) +
+                             (base.added_mass_gradient ? " with its gradient force" : "") + "\n" +
+                             (base.history.enabled ? std::string("# note: ") + reduced::kHistoryWallNote + "\n" : "");
 
   // Figs. 19/20: eps/e_dc against St and St*, one curve per h_min.
   std::vector<double> hmins;
