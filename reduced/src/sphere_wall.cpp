@@ -102,7 +102,7 @@ Terms terms_at(const SphereWallParams& p, const BrennerTable& table, double h, d
 
 double run_time_estimate(const SphereWallParams& p) {
   const double U0 = std::abs(p.initial_velocity());
-  return 4.0 * (p.h0 / std::max(U0, 0.05) + p.St_t * (1.0 + 0.5 / p.rho_ratio) + 10.0);
+  return 4.0 * (p.h0 / std::max(U0, 0.05) + p.bounces * (p.St_t * (1.0 + 0.5 / p.rho_ratio) + 10.0));
 }
 }  // namespace
 

@@ -50,7 +50,7 @@ struct HistoryOptions {
   bool enabled = false;
   // Range of lags over which the kernel t^(-1/2) is fitted (units a/V_t).
   // NaN: t_min = 0.1 h_min (the drainage time scale of the last gap), and
-  // t_max = t_end if given, else 4 (h0/max(|U0|, 0.05) + St_t (1 + 1/(2R)) + 10),
+  // t_max = t_end if given, else 4 (h0/max(|U0|, 0.05) + bounces (St_t (1 + 1/(2R)) + 10)),
   // which covers the approach and the rebound to the apex.
   double t_min = std::numeric_limits<double>::quiet_NaN();
   double t_max = std::numeric_limits<double>::quiet_NaN();
