@@ -44,6 +44,8 @@ bouncekit_test(unit.sphere_wall SOURCE unit/test_sphere_wall.cpp LABELS unit LIB
 bouncekit_test(unit.dimensional SOURCE unit/test_dimensional.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.sweep SOURCE unit/test_sweep.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.core SOURCE unit/test_core.cpp LABELS unit LIBS bouncekit_core)
+bouncekit_test(unit.added_mass_exact SOURCE unit/test_added_mass_exact.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.history SOURCE unit/test_history.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 
 # --- regression: whole-model behaviour ---------------------------------------
 bouncekit_test(regression.physics SOURCE regression/test_physics.cpp LABELS regression
@@ -70,7 +72,7 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # --- validation: every verify check is also a ctest test ----------------------
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
-foreach(check brenner added-mass roughness-log legendre)
+foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()

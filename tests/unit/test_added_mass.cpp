@@ -85,11 +85,12 @@ BOOST_DATA_TEST_CASE(slope_matches_finite_difference,
 
 BOOST_AUTO_TEST_CASE(names_round_trip) {
   const auto& names = added_mass_names();
-  BOOST_REQUIRE_EQUAL(names.size(), 3u);
+  BOOST_REQUIRE_EQUAL(names.size(), 4u);  // fit, milne-thomson, constant, exact
   for (const auto& n : names) BOOST_TEST(to_string(parse_added_mass(n)) == n);
   BOOST_TEST(int(parse_added_mass("fit")) == int(AddedMassModel::fit));
   BOOST_TEST(int(parse_added_mass("milne-thomson")) == int(AddedMassModel::milne_thomson));
   BOOST_TEST(int(parse_added_mass("constant")) == int(AddedMassModel::constant));
+  BOOST_TEST(int(parse_added_mass("exact")) == int(AddedMassModel::exact));
 }
 
 BOOST_DATA_TEST_CASE(unknown_names_rejected, bdata::make({"", "Fit", "milne_thomson", "potential", "fit "}), name) {
