@@ -11,6 +11,7 @@
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/brenner.hpp"
 #include "bouncekit/reduced/dimensional.hpp"
+#include "bouncekit/reduced/inverse.hpp"
 #include "bouncekit/reduced/output.hpp"
 #include "commands.hpp"
 
@@ -24,10 +25,18 @@ struct ReducedOptions {
   std::optional<double> St, rho_ratio, hmin, edc, h0, camera_dt;
   std::optional<std::string> added_mass;
   std::optional<int> bounces;
-  std::string case_file, csv, plot;
+  std::string case_file, csv, plot, uncertainty;
   bool json = false;
   double rtol = 1e-10;
+  int samples = 1000;
+  std::uint64_t seed = 1;
+  int jobs = 1;
 };
+
+nlohmann::json to_json(const Band& b) {
+  return {{"median", b.median}, {"lo_2.5", b.lo}, {"hi_97.5", b.hi}, {"mean", b.mean}, {"sd", b.sd},
+          {"samples", b.samples}};
+}
 
 // h(t) and U(t) in two panels, from the trajectory CSV beside the PNG.
 void plot_trajectory(const fs::path& png, const fs::path& csv, const std::string& tunit, const std::string& hunit,
@@ -78,6 +87,13 @@ Runner add_reduced(CLI::App& app) {
       ->check(CLI::Range(1e-9, 1e3));
   cmd->add_option("--rtol", o->rtol, "CVODE relative tolerance (default 1e-10)")->check(CLI::Range(1e-14, 1e-3));
   cmd->add_flag("--json", o->json, "print one JSON object on stdout");
+  cmd->add_option("--uncertainty", o->uncertainty,
+                  "Monte-Carlo band on eps, e.g. 'edc=0.97+-0.02,hmin=1e-4*[0.5,2]' (normal X+-s or X+-s%, "
+                  "log-uniform X*[a,b], uniform [a,b]; names St, rho-ratio, hmin, edc)");
+  cmd->add_option("--samples", o->samples, "Monte-Carlo samples for --uncertainty (default 1000)")
+      ->check(CLI::Range(10, 10'000'000));
+  cmd->add_option("--seed", o->seed, "random seed for --uncertainty (default 1: reproducible)");
+  cmd->add_option("--jobs", o->jobs, "worker threads for --uncertainty")->check(CLI::Range(1, 256));
   cmd->add_option("--csv", o->csv, "write the trajectory t, h, U, dU/dt to this CSV file");
   cmd->add_option("--plot", o->plot, "write h(t), U(t) to this PNG (gnuplot; .dat/.gp beside it)");
   for (auto* opt : {st, rr, hm, ed, h0}) cs->excludes(opt);
@@ -112,6 +128,11 @@ Runner add_reduced(CLI::App& app) {
     }
     p.validate();
     const SphereWallResult r = simulate(p);
+    std::optional<UncertaintyResult> band;
+    if (!o->uncertainty.empty()) {
+      if (dc) throw InputError("--uncertainty applies to the nondimensional mode (--St ...), not to --case");
+      band = propagate(p, parse_uncertainty(o->uncertainty), o->samples, o->seed, o->jobs);
+    }
 
     // Scales from model units to output units.
     const double a = dc ? dc->radius() : 1.0, Vt = dc ? dc->terminal_velocity() : 1.0, T = dc ? dc->time_scale() : 1.0;
@@ -123,8 +144,18 @@ Runner add_reduced(CLI::App& app) {
     if (!csv.empty()) write_trajectory_csv(csv, r, header, T, a, Vt);
     if (!o->plot.empty()) plot_trajectory(o->plot, csv, u.time, u.length, u.velocity);
 
-    if (o->json) std::cout << (dc ? result_json(*dc, p, r) : result_json(p, r)).dump(2) << "\n";
-    else print_table(r, bool(dc), Vt, T, u.velocity);
+    if (o->json) {
+      nlohmann::json j = dc ? result_json(*dc, p, r) : result_json(p, r);
+      if (band)
+        j["uncertainty"] = {{"spec", o->uncertainty}, {"seed", o->seed}, {"eps", to_json(band->eps)},
+                            {"eps_over_edc", to_json(band->eps_over_edc)}};
+      std::cout << j.dump(2) << "\n";
+    } else {
+      print_table(r, bool(dc), Vt, T, u.velocity);
+      if (band)
+        std::printf("uncertainty (%s, %d samples): eps median %.6f, 95%% interval [%.6f, %.6f]\n",
+                    o->uncertainty.c_str(), band->eps.samples, band->eps.median, band->eps.lo, band->eps.hi);
+    }
     return 0;
   };
 }

@@ -10,6 +10,7 @@
 #include "bouncekit/progress.hpp"
 #include "bouncekit/reduced/output.hpp"
 #include "bouncekit/reduced/brenner.hpp"
+#include "bouncekit/reduced/inverse.hpp"
 #include "bouncekit/reduced/sweep.hpp"
 #include "bouncekit/verify/figures.hpp"
 #include "commands.hpp"
@@ -19,7 +20,8 @@ using namespace bouncekit::reduced;
 
 namespace {
 struct SweepOptions {
-  std::string St = "10:1000:20log", hmin = "1e-5:1e-2:7log", csv, plot_dir, added_mass = "fit";
+  std::string St = "10:1000:20log", hmin = "1e-5:1e-2:7log", csv, plot_dir, added_mass = "fit", uncertainty;
+  int samples = 200;
   double rho_ratio = NAN, edc = NAN, h0 = 20.0, rtol = 1e-10;
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
 };
@@ -34,6 +36,29 @@ SphereWallParams base_params(const SweepOptions& o) {
   p.added_mass.model = parse_added_mass(o.added_mass);
   p.rtol = o.rtol;
   return p;
+}
+// Monte-Carlo band at every grid point; St and h_min spreads follow the grid value.
+void add_bands(std::vector<SweepRow>& rows, const SphereWallParams& base, const std::string& spec, int samples,
+               int jobs) {
+  const auto inputs = parse_uncertainty(spec);
+  Progress progress("uncertainty bands", rows.size());
+  std::size_t done = 0;
+  for (auto& r : rows) {
+    SphereWallParams p = base;
+    p.St_t = r.St_t;
+    p.h_min = r.h_min;
+    std::vector<Uncertain> local = inputs;
+    for (auto& u : local) {
+      if (u.name == "St") u = u.recentred(r.St_t);
+      if (u.name == "hmin") u = u.recentred(r.h_min);
+    }
+    const UncertaintyResult b = propagate(p, local, samples, 1 + done, jobs);
+    r.band_lo = b.eps_over_edc.lo;
+    r.band_median = b.eps_over_edc.median;
+    r.band_hi = b.eps_over_edc.hi;
+    progress.update(++done);
+  }
+  progress.finish();
 }
 }  // namespace
 
@@ -52,15 +77,21 @@ Runner add_sweep(CLI::App& app, const std::string& command_line) {
   cmd->add_option("--jobs", o->jobs, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_option("--rtol", o->rtol, "CVODE relative tolerance (1e-10: eps to ~3e-7; 1e-8: ~1e-5, 2x faster)")
       ->check(CLI::Range(1e-14, 1e-3))->capture_default_str();
+  cmd->add_option("--uncertainty", o->uncertainty,
+                  "Monte-Carlo band on eps/e_dc at every grid point (as `reduced --uncertainty`; St and hmin "
+                  "spreads are relative, applied around each grid value)");
+  cmd->add_option("--samples", o->samples, "Monte-Carlo samples per grid point")
+      ->check(CLI::Range(10, 100000))->capture_default_str();
   return [o, command_line] {
     const auto St = parse_range(o->St, "--St");
     const auto hmin = parse_range(o->hmin, "--hmin");
     const SphereWallParams base = base_params(*o);
     Progress progress("sweep", St.size() * hmin.size());
     const auto t0 = std::chrono::steady_clock::now();
-    const auto rows = run_sweep(St, hmin, base, o->jobs, [&](std::size_t d) { progress.update(d); });
+    auto rows = run_sweep(St, hmin, base, o->jobs, [&](std::size_t d) { progress.update(d); });
     progress.finish();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!o->uncertainty.empty()) add_bands(rows, base, o->uncertainty, o->samples, o->jobs);
     write_sweep_csv(o->csv, rows, base, command_line);
     std::fprintf(stderr, "sweep: %zu runs in %.2f s (%.0f runs/s, %d threads) -> %s\n", rows.size(), secs,
                  double(rows.size()) / secs, o->jobs, o->csv.c_str());

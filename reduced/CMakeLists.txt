@@ -7,7 +7,8 @@ add_library(bouncekit_reduced
   src/sphere_wall.cpp
   src/dimensional.cpp
   src/sweep.cpp
-  src/output.cpp)
+  src/output.cpp
+  src/inverse.cpp)
 target_include_directories(bouncekit_reduced PUBLIC include)
 target_link_libraries(bouncekit_reduced
   PUBLIC bouncekit_core GSL::gsl

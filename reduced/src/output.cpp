@@ -124,15 +124,19 @@ void write_sweep_csv(const std::filesystem::path& file, const std::vector<SweepR
   o << "# command: " << command_line << "\n";
   o << "# parameters: " << to_json(base).dump() << "\n";
   o << "# units: lengths / a, velocities / V_t, time / (a/V_t); St_t = rho_p V_t d/(9 mu)\n";
+  bool bands = false;
+  for (const auto& r : rows) bands = bands || std::isfinite(r.band_median);
   for (std::size_t i = 0; i < sweep_columns().size(); ++i) o << (i ? "," : "") << sweep_columns()[i];
+  if (bands) o << ",band_lo,band_median,band_hi";
   o << '\n';
   for (const auto& r : rows) {
     const Bounce& b = r.bounce;
     o << g17(r.St_t) << ',' << g17(r.h_min) << ',' << g17(base.rho_ratio) << ',' << g17(base.e_dc) << ','
       << g17(b.V_inf) << ',' << g17(b.V_impact) << ',' << g17(b.eps) << ',' << g17(b.eps_over_edc) << ','
       << g17(b.St) << ',' << g17(b.St_star) << ',' << g17(b.t_contact) << ','
-      << (std::isfinite(b.h_apex) ? g17(b.h_apex) : "nan") << ',' << (b.rebound ? 1 : 0) << ',' << r.steps
-      << '\n';
+      << (std::isfinite(b.h_apex) ? g17(b.h_apex) : "nan") << ',' << (b.rebound ? 1 : 0) << ',' << r.steps;
+    if (bands) o << ',' << g17(r.band_lo) << ',' << g17(r.band_median) << ',' << g17(r.band_hi);
+    o << '\n';
   }
   f.commit();
 }

@@ -73,6 +73,8 @@ const std::vector<Check>& all_checks() {
       {"added-mass", "Added-mass fit (eq 5.4) against Milne-Thomson's form", check_added_mass},
       {"roughness-log", "Slope of eps against ln h_min is inversely proportional to St (§5.3)", check_roughness_log},
       {"legendre", "Legendre's correlation eps/e_dc = exp(-beta/St*) fitted to the model (eq 5.3)", check_legendre},
+      {"infer-roughness", "Roughness inferred from eps, and Monte-Carlo bands, against known answers",
+       check_infer_roughness},
   };
   return checks;
 }

@@ -59,10 +59,11 @@ std::vector<FigureOut> sweep_figures(const std::vector<SweepRow>& rows, const re
   const std::string by_h = stem + "_eps_vs_St.dat";
   write_file_atomic(dir / by_h,
                     blocks(rows, [](const SweepRow& r) { return r.h_min; },
-                           params + "# columns: St, St_star, eps_over_edc, St_t; one block per h_min/a\n",
+                           params + "# columns: St, St_star, eps_over_edc, St_t, band_lo, band_hi (95% band of "
+                                    "eps/e_dc, nan without --uncertainty); one block per h_min/a\n",
                            [](const SweepRow& r) {
                              return g(r.bounce.St) + "," + g(r.bounce.St_star) + "," + g(r.bounce.eps_over_edc) +
-                                    "," + g(r.St_t);
+                                    "," + g(r.St_t) + "," + g(r.band_lo) + "," + g(r.band_hi);
                            },
                            hmins));
   for (int which = 0; which < 2; ++which) {
@@ -75,9 +76,16 @@ std::vector<FigureOut> sweep_figures(const std::vector<SweepRow>& rows, const re
     f.logx = true;
     f.yrange = "[0:1.05]";
     f.key = "bottom right";
-    for (std::size_t k = 0; k < hmins.size(); ++k)
-      f.series.push_back({by_h, which == 0 ? "1:3" : "2:3", "h_min/a = " + label(hmins[k]), "linespoints lw 2 pt 7 ps 0.6",
+    bool bands = false;
+    for (const auto& r : rows) bands = bands || std::isfinite(r.band_median);
+    // Each curve and its band share a colour: linetype k + 1.
+    for (std::size_t k = 0; bands && k < hmins.size(); ++k)
+      f.series.push_back({by_h, which == 0 ? "1:5:6" : "2:5:6", "",
+                          "filledcurves fs transparent solid 0.2 noborder lt " + std::to_string(k + 1),
                           "index " + std::to_string(k)});
+    for (std::size_t k = 0; k < hmins.size(); ++k)
+      f.series.push_back({by_h, which == 0 ? "1:3" : "2:3", "h_min/a = " + label(hmins[k]),
+                          "linespoints lw 2 pt 7 ps 0.6 lt " + std::to_string(k + 1), "index " + std::to_string(k)});
     f.series.push_back({"", "exp(-35/x)", "Legendre et al. 2006, beta = 35", "lines lw 2 dt 2 lc rgb 'black'", ""});
     const PlotResult r = make_figure(f);
     out.push_back({f.png.string(),

@@ -2,6 +2,7 @@
 // Parameter sweeps of the sphere–wall model over St_t x h_min, run in
 // parallel threads (each run owns its CVODE memory; the Brenner table is
 // shared read-only).
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct SweepRow {
   Bounce bounce;  // the first bounce
   bool at_rest = false;
   long steps = 0;
+  // Monte-Carlo band on eps/e_dc (2.5%, 50%, 97.5%) when the sweep has --uncertainty; NaN otherwise.
+  double band_lo = NAN, band_median = NAN, band_hi = NAN;
 };
 
 // Runs every (St_t, h_min) pair with the other parameters from `base`.

@@ -76,5 +76,6 @@ CheckResult check_brenner(const CheckContext&);
 CheckResult check_added_mass(const CheckContext&);
 CheckResult check_roughness_log(const CheckContext&);
 CheckResult check_legendre(const CheckContext&);
+CheckResult check_infer_roughness(const CheckContext&);
 
 }  // namespace bouncekit::verify
