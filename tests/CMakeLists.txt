@@ -72,7 +72,8 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # --- validation: every verify check is also a ctest test ----------------------
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
-foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness)
+foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
+              infer-roughness)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()

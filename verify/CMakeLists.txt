@@ -8,6 +8,7 @@ add_library(bouncekit_verify
   src/check_legendre.cpp
   src/check_added_mass_exact.cpp
   src/check_history.cpp
+  src/check_infer_roughness.cpp
   src/figures.cpp
   src/report.cpp)
 target_include_directories(bouncekit_verify PUBLIC include)

@@ -77,6 +77,8 @@ const std::vector<Check>& all_checks() {
       {"history-startup", "Basset start-up of a released sphere against the closed form", check_history_startup},
       {"history-kernel", "Exponential-sum approximation of the history kernel", check_history_kernel},
       {"history-roughness", "Fig. 23 with and without the history force: intercept shift", check_history_roughness},
+      {"infer-roughness", "Roughness inferred from eps, and Monte-Carlo bands, against known answers",
+       check_infer_roughness},
   };
   return checks;
 }

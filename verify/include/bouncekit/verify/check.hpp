@@ -80,5 +80,6 @@ CheckResult check_added_mass_exact(const CheckContext&);
 CheckResult check_history_startup(const CheckContext&);
 CheckResult check_history_kernel(const CheckContext&);
 CheckResult check_history_roughness(const CheckContext&);
+CheckResult check_infer_roughness(const CheckContext&);
 
 }  // namespace bouncekit::verify
