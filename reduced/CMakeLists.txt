@@ -5,11 +5,12 @@ add_library(bouncekit_reduced
   src/brenner.cpp
   src/added_mass.cpp
   src/sphere_wall.cpp
+  src/ehd.cpp
   src/dimensional.cpp
   src/sweep.cpp
   src/output.cpp)
 target_include_directories(bouncekit_reduced PUBLIC include)
 target_link_libraries(bouncekit_reduced
   PUBLIC bouncekit_core GSL::gsl
-  PRIVATE bouncekit_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  PRIVATE bouncekit_warnings Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense Threads::Threads)
