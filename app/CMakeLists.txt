@@ -3,7 +3,8 @@ add_library(bouncekit_app
   commands.cpp
   cmd_reduced.cpp
   cmd_sweep.cpp
-  cmd_verify.cpp)
+  cmd_verify.cpp
+  cmd_ehd.cpp)
 target_include_directories(bouncekit_app PUBLIC .)
 target_link_libraries(bouncekit_app
   PUBLIC bouncekit_verify bouncekit_reduced bouncekit_cfd bouncekit_core CLI11::CLI11

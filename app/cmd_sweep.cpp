@@ -12,6 +12,7 @@
 #include "bouncekit/reduced/brenner.hpp"
 #include "bouncekit/reduced/sweep.hpp"
 #include "bouncekit/verify/figures.hpp"
+#include "bouncekit/reduced/ehd.hpp"
 #include "commands.hpp"
 
 namespace bouncekit::app {
@@ -79,7 +80,32 @@ Runner add_bench(CLI::App& app) {
   cmd->add_option("--jobs", *jobs, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_option("--n", *n, "grid is n x n runs (St_t 10..1000 x h_min 1e-5..1e-2)")
       ->check(CLI::Range(2, 1000))->capture_default_str();
-  return [jobs, n] {
+  auto ehd = std::make_shared<bool>(false);
+  cmd->add_flag("--ehd", *ehd,
+                "instead: one EHD collision (St = 30, eps = 1e-4) and a 100-point e(St) curve (St 5..1000)");
+  return [jobs, n, ehd] {
+    if (*ehd) {
+      EhdParams p;
+      p.St = 30.0;
+      p.epsilon = 1e-4;
+      const auto t_op = std::chrono::steady_clock::now();
+      const auto op = ehd_operator(p);
+      const auto t0 = std::chrono::steady_clock::now();
+      const EhdResult r = simulate_ehd(p, op);
+      const auto t1 = std::chrono::steady_clock::now();
+      std::vector<double> St(100);
+      for (int k = 0; k < 100; ++k) St[k] = 5.0 * std::pow(200.0, k / 99.0);
+      const auto pts = ehd_curve(p, St, *jobs);
+      const auto t2 = std::chrono::steady_clock::now();
+      auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+      std::printf("bench ehd: grid n = %d (operator built in %.3f s); one collision St = 30, eps = 1e-4: %.3f s, "
+                  "%ld steps, %ld Jacobians, e = %.5f\n",
+                  p.grid.n, sec(t_op, t0), sec(t0, t1), r.steps, r.jac_evals, r.e);
+      std::printf("bench ehd: 100-point e(St) curve, St 5..1000, %d thread(s): %.2f s (%.3f s per collision per thread)\n",
+                  *jobs, sec(t1, t2), sec(t1, t2) * *jobs / 100.0);
+      (void)pts;
+      return 0;
+    }
     SphereWallParams base;
     base.rho_ratio = 8.342;
     base.e_dc = 0.97;

@@ -31,7 +31,8 @@ int run(int argc, char** argv) {
   std::vector<std::pair<std::string, Runner>> runners{
       {"reduced", add_reduced(app)}, {"brenner", add_brenner(app)},
       {"sweep", add_sweep(app, command_line)}, {"verify", add_verify(app)},
-      {"report", add_report(app)}, {"bench", add_bench(app)}, {"cfd", add_cfd(app)}};
+      {"report", add_report(app)}, {"bench", add_bench(app)}, {"cfd", add_cfd(app)},
+      {"ehd", add_ehd(app)}};
 
   try {
     app.parse(argc, argv);

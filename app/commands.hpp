@@ -16,6 +16,7 @@ Runner add_verify(CLI::App& app);
 Runner add_report(CLI::App& app);
 Runner add_bench(CLI::App& app);
 Runner add_cfd(CLI::App& app);
+Runner add_ehd(CLI::App& app);
 
 // Runs the whole command line; maps errors onto exit statuses:
 // 0 ok, 1 a check failed / not available, 2 bad input, 3 numerical failure, 4 I/O failure.

@@ -436,9 +436,10 @@ EhdResult simulate_ehd(const EhdParams& p, std::shared_ptr<const EhdOperator> op
   res.rho = op.rho;
   res.x_min = 1.0;
   res.h_min = INFINITY;
+  res.h_min_rebound = INFINITY;
   std::vector<std::vector<double>> profiles;  // P at every step, if recorded
   double E0 = 0.0;
-  bool turned = false;
+  bool turned = false;  // set when the root X' = 0 fires; the step that lands on it counts as compression
   auto record = [&](double t, const double* y) {
     if (!sys.film(y)) throw NumericalError("EHD: the film closed (h <= 0) at t = " + num(t));
     const double F = sys.force(), E = sys.elastic(), D = y[iD] / (3.0 * p.St);
@@ -446,8 +447,15 @@ EhdResult simulate_ehd(const EhdParams& p, std::shared_ptr<const EhdOperator> op
     for (int i = 0; i <= N; ++i) hmin = std::min(hmin, sys.H[i]), pmax = std::max(pmax, sys.P[i]);
     res.trace.push_back({t, y[iX], y[iV], F, hmin, pmax, E, D});
     if (p.record_profiles) profiles.emplace_back(sys.P.begin(), sys.P.end());
-    res.h_min = std::min(res.h_min, hmin);
-    res.p_max = std::max(res.p_max, pmax);
+    double pmin = INFINITY;
+    for (int i = 0; i <= N; ++i) pmin = std::min(pmin, sys.P[i]);
+    res.p_min = std::min(res.p_min, pmin);
+    if (!turned) {
+      res.h_min = std::min(res.h_min, hmin);
+      res.p_max = std::max(res.p_max, pmax);
+    } else {
+      res.h_min_rebound = std::min(res.h_min_rebound, hmin);
+    }
     res.force_max = std::max(res.force_max, F);
     res.elastic_max = std::max(res.elastic_max, E);
     res.x_min = std::min(res.x_min, y[iX]);
@@ -615,9 +623,9 @@ std::vector<EhdCurvePoint> write_ehd_curve_dat(const std::filesystem::path& dat,
     << "# eps = " << epsilon << ", grid n = " << b.grid.n << ", rho_max = " << b.grid.rho_max
     << ", rho_a = " << b.grid.resolved_rho_a(epsilon) << ", rtol = " << b.rtol << "\n"
     << "# e = rebound velocity at the initial separation x0 / approach velocity at x0 (0: no return)\n"
-    << "# columns: St e h_min/x0 p_max/(mu V R/x0^2) t_contact/(x0/V) returned\n";
+    << "# columns (comma-separated): St e h_min/x0 p_max/(mu V R/x0^2) t_contact/(x0/V) returned\n";
   for (const auto& q : pts)
-    o << q.St << " " << q.r.e << " " << q.r.h_min << " " << q.r.p_max << " " << q.r.t_contact << " "
+    o << q.St << "," << q.r.e << "," << q.r.h_min << "," << q.r.p_max << "," << q.r.t_contact << ","
       << int(q.r.returned) << "\n";
   f.commit();
   return pts;

@@ -116,8 +116,14 @@ struct EhdResult {
   double e = 0.0;          // X'(T_r) when returned, else 0
   double v_rebound_max = 0.0;  // largest X' > 0 after the turn
   double x_min = 0.0;      // smallest central gap X
-  double h_min = 0.0;      // smallest film thickness over r and t (internal steps)
-  double p_max = 0.0;      // largest pressure over r and t (internal steps)
+  // Film extremes over r and the internal steps. During compression (up to the
+  // turn X' = 0) they converge with the grid; on rebound the film is in tension
+  // (p < 0, no cavitation in the model) and pinches at the rim of the dimple,
+  // a feature that sharpens with the grid (reported, not converged).
+  double h_min = 0.0;          // smallest film thickness up to the turn
+  double p_max = 0.0;          // largest pressure up to the turn
+  double h_min_rebound = 0.0;  // smallest film thickness after the turn (grid-dependent pinch)
+  double p_min = 0.0;          // most negative pressure (tension) over the run
   double force_max = 0.0;  // in units of 6 pi mu R^2 V/x0
   double t_turn = 0.0, t_return = 0.0;
   double t_contact = 0.0;  // full width at half maximum of the force pulse
@@ -149,7 +155,7 @@ std::vector<EhdCurvePoint> ehd_curve(const EhdParams& base, std::span<const doub
 double ehd_critical_stokes(const EhdParams& base, double St_lo, double St_hi, double rel_tol);
 
 // Writes the theory curve e(St) at this eps, n log-spaced St in [St_lo, St_hi],
-// as a whitespace-separated .dat (St, e, h_min, p_max, t_contact, returned) with a
+// as a comma-separated .dat (St, e, h_min, p_max, t_contact, returned) with a
 // header naming the model and parameters. Returns the points.
 std::vector<EhdCurvePoint> write_ehd_curve_dat(const std::filesystem::path& dat, double epsilon, double St_lo,
                                                double St_hi, int n, int jobs, const EhdParams& base = {});
