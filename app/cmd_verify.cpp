@@ -35,7 +35,7 @@ Runner add_verify(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   auto jobs = std::make_shared<int>(default_jobs());
   auto* cmd = app.add_subcommand("verify", "cross-checks against theory and reference data (PASS/FAIL)");
-  cmd->add_option("names", *names, "checks to run (default all): brenner added-mass roughness-log legendre");
+  cmd->add_option("names", *names, "checks to run (default all): brenner added-mass roughness-log legendre ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy");
   cmd->add_flag("--json", *json, "print the results as JSON");
   cmd->add_option("--jobs", *jobs, "worker threads")->check(CLI::Range(1, 256));
   return [names, json, jobs] {

@@ -6,6 +6,7 @@ add_library(bouncekit_verify
   src/check_added_mass.cpp
   src/check_roughness_log.cpp
   src/check_legendre.cpp
+  src/check_ehd.cpp
   src/figures.cpp
   src/report.cpp)
 target_include_directories(bouncekit_verify PUBLIC include)

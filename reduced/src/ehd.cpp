@@ -10,8 +10,6 @@
 #include <array>
 #include <atomic>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -210,6 +208,16 @@ double EhdOperator::rigid_force(double X, double Xdot) const {
   double F = 0.0;
   for (int i = 0; i < n_; ++i) F += I.A[i] * P[i];
   return F / 3.0;
+}
+
+std::vector<double> EhdOperator::deformation(std::span<const double> P) const {
+  if (P.size() != std::size_t(n_)) throw InputError("EhdOperator::deformation: need n nodal pressures");
+  const auto& I = *impl_;
+  Eigen::Map<const Eigen::VectorXd> Pv(P.data(), n_);
+  const Eigen::VectorXd W = I.Kp * Pv;
+  std::vector<double> out(W.data(), W.data() + n_);
+  out.push_back(I.Kout.dot(Pv));
+  return out;
 }
 
 double EhdOperator::rigid_force_exact_truncated(double X, double Xdot) const {
@@ -417,7 +425,7 @@ EhdResult simulate_ehd(const EhdParams& p, std::shared_ptr<const EhdOperator> op
   atol[iD] = p.rtol * 1e-3 * 3.0 * p.St;                 // D is 3 St times the dissipated energy
   cv.set_tolerances(p.rtol, atol);
   long jac_evals = 0;
-  if (!rigid)
+  if (!rigid && p.analytic_jacobian)
     cv.set_jacobian([&sys, &jac_evals](double, const double* y, const double*, double* J) {
       ++jac_evals;
       return sys.jacobian(y, J);
@@ -472,10 +480,6 @@ EhdResult simulate_ehd(const EhdParams& p, std::shared_ptr<const EhdOperator> op
     const auto y = cv.y();
     const double E = record(t, y.data());
     const double X = y[iX], V = y[iV];
-    if (std::getenv("BOUNCEKIT_EHD_DEBUG") && res.trace.size() % 100 == 0)
-      std::fprintf(stderr, "ehd: step %zu t %.6g X %.6g V %.6g F %.6g hmin %.4g pmax %.4g E %.4g jac %ld\n",
-                   res.trace.size(), t, X, V, res.trace.back().force, res.trace.back().h_min,
-                   res.trace.back().p_max, E, jac_evals);
     if (status == Cvode::Status::root) {
       const auto info = cv.root_info();
       if (info[1] != 0 && !turned) turned = true, res.t_turn = t;

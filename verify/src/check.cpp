@@ -61,6 +61,10 @@ const std::vector<Check>& all_checks() {
       {"added-mass", "Added-mass fit (eq 5.4) against Milne-Thomson's form", check_added_mass},
       {"roughness-log", "Slope of eps against ln h_min is inversely proportional to St (§5.3)", check_roughness_log},
       {"legendre", "Legendre's correlation eps/e_dc = exp(-beta/St*) fitted to the model (eq 5.3)", check_legendre},
+      {"ehd-rigid-limit", "EHD film: rigid limit recovers the lubrication force 6 pi mu R^2 V/x", check_ehd_rigid_limit},
+      {"ehd-threshold", "EHD collision: critical St for rebound (Davis et al. 1986) and e(St) -> 1", check_ehd_threshold},
+      {"ehd-convergence", "EHD collision: e independent of grid, tolerance and outer radius to 1%", check_ehd_convergence},
+      {"ehd-energy", "EHD collision: kinetic energy in = out + dissipated + elastic", check_ehd_energy},
   };
   return checks;
 }

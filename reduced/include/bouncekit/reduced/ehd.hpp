@@ -76,6 +76,8 @@ class EhdOperator {
   double asymmetry() const { return asymmetry_; }  // max |M - M^T| / max |M| before symmetrising
   // Quasi-steady rigid film at gap X moving at velocity Xdot: (1/3) Int P rho drho (the force in units of 6 pi mu R^2 V/x0).
   double rigid_force(double X, double Xdot) const;
+  // W/eps at the n + 1 nodes for nodal pressures P (n values, P_n = 0): the discrete Boussinesq operator.
+  std::vector<double> deformation(std::span<const double> P) const;
   // The same force for the exact solution on the truncated domain (p = 0 at rho_max), for grid-error checks.
   double rigid_force_exact_truncated(double X, double Xdot) const;
 
@@ -96,6 +98,7 @@ struct EhdParams {
   EhdGrid grid{};
   double rtol = 1e-7;     // CVODE relative tolerance, [1e-12, 1e-3]
   double t_max = 0.0;     // 0: automatic, 200 + 20 St
+  bool analytic_jacobian = true;  // false: CVODE's difference-quotient dense Jacobian (for testing)
   bool record_trace = true;
   bool record_profiles = false;  // keep p, h at every step (for snapshots)
   int snapshots = 8;             // number of profiles kept, evenly in time over the force pulse

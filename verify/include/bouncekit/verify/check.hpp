@@ -66,5 +66,9 @@ CheckResult check_brenner(const CheckContext&);
 CheckResult check_added_mass(const CheckContext&);
 CheckResult check_roughness_log(const CheckContext&);
 CheckResult check_legendre(const CheckContext&);
+CheckResult check_ehd_rigid_limit(const CheckContext&);
+CheckResult check_ehd_threshold(const CheckContext&);
+CheckResult check_ehd_convergence(const CheckContext&);
+CheckResult check_ehd_energy(const CheckContext&);
 
 }  // namespace bouncekit::verify

@@ -1,0 +1,173 @@
+// Checks `ehd-rigid-limit`, `ehd-threshold`, `ehd-convergence`, `ehd-energy`:
+// the elastohydrodynamic collision model of Davis, Serayssol & Hinch (1986)
+// (reduced/ehd.hpp) against its closed-form rigid limit, the published
+// rebound threshold, its own grid/tolerance/domain refinements and its energy
+// identity.
+#include <cmath>
+#include <cstdio>
+
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/gnuplot.hpp"
+#include "bouncekit/reduced/ehd.hpp"
+#include "bouncekit/verify/check.hpp"
+
+namespace bouncekit::verify {
+using namespace bouncekit::reduced;
+
+namespace {
+constexpr double kEps = 1e-4;  // Gondret-like elasticity (eps ~ 1e-6 .. 1e-4 for steel/glass in oils)
+std::string fmt(const char* f, double a) {
+  char b[128];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+}  // namespace
+
+// Rigid limit. (1) The discrete quasi-steady film force against the lubrication
+// force 6 pi mu R^2 V/x (= 1/X in model units) and against the exact
+// solution on the truncated domain (p = 0 at rho_max): the latter isolates
+// the grid error (second order; 0.1% measured at n = 160), the former adds
+// the truncation 2X/(X + rho_max^2/2) <= 0.44% at X = 1. (2) Dynamics: a rigid
+// sphere (eps = 0) stalls at X_f = exp(-St) (St dX'/dT = -X'/X); the elastic
+// code with eps = 1e-8 must give the same (deformation ~ eps X^{-3/2} <= 1e-5).
+CheckResult check_ehd_rigid_limit(const CheckContext&) {
+  CheckResult res;
+  res.summary = "EHD model, default grid (n = 160, rho_max = 30): quasi-steady rigid film force and the stall "
+                "position of a rigid sphere, exp(-St).";
+  EhdParams p;
+  p.St = 5.0;
+  p.epsilon = 0.0;
+  const auto op = ehd_operator(p);
+  for (double X : {1.0, 0.1, 0.01, 0.001}) {
+    const double F = op->rigid_force(X, -1.0);
+    res.items.push_back({fmt("force at X = %g vs exact truncated-domain film", X), F,
+                         op->rigid_force_exact_truncated(X, -1.0), 2e-3, Compare::rel,
+                         "grid error of the finite-volume film, second order (0.1% at n = 160)"});
+    res.items.push_back({fmt("force at X = %g vs 6 pi mu R^2 V/x", X), F, 1.0 / X, 6e-3, Compare::rel,
+                         "grid (0.1%) + truncation at rho_max = 30 (<= 0.44%)"});
+  }
+  const EhdResult rigid = simulate_ehd(p, op);
+  res.items.push_back({"eps = 0, St = 5: ln(X_f)/(-St)", std::log(rigid.x_min) / -p.St, 1.0, 5e-3, Compare::rel,
+                       "closed form X_f = exp(-St); force error <= 0.5% integrated over ln(1/X_f)"});
+  p.epsilon = 1e-8;
+  const EhdResult soft = simulate_ehd(p);
+  res.items.push_back({"eps = 1e-8, St = 5: ln(X_f)/(-St)", std::log(soft.x_min) / -p.St, 1.0, 5e-3, Compare::rel,
+                       "elastic code in the rigid limit: same closed form"});
+  res.items.push_back({"eps = 1e-8: rebounds to x0", double(soft.returned), 0.0, 0.0, Compare::abs,
+                       "a nearly rigid sphere at St = 5 cannot return"});
+  return res;
+}
+
+// Threshold and trend at eps = 1e-4 (n = 80: e is within 0.5% of n = 320 there,
+// see ehd-convergence). Davis et al. (1986) find no rebound below a critical
+// St that grows slowly as eps decreases, about 10 for the eps of the
+// experiments (Gondret et al. 2002 quote St_c ~ 10). The criterion is the
+// band [6, 20] around that value; e must increase monotonically toward 1.
+CheckResult check_ehd_threshold(const CheckContext& ctx) {
+  CheckResult res;
+  EhdParams p;
+  p.epsilon = kEps;
+  p.grid.n = 80;
+  p.St = 10.0;
+  res.summary = "EHD model, eps = 1e-4, n = 80: critical St by bisection (0.5%) on 'returns to x0', and e(St).";
+  const double St_c = ehd_critical_stokes(p, 2.0, 100.0, 5e-3);
+  res.items.push_back({"critical St (eps = 1e-4)", St_c, 10.0, 0.0, Compare::report,
+                       "no rebound to x0 below it"});
+  res.items.push_back({"critical St >= 6", St_c, 6.0, 0.0, Compare::above, "published threshold ~ 10"});
+  res.items.push_back({"critical St <= 20", St_c, 20.0, 0.0, Compare::below, "published threshold ~ 10"});
+  const std::vector<double> St = {15, 20, 30, 50, 100, 300, 1000, 10000};
+  const auto pts = ehd_curve(p, St, ctx.jobs);
+  double prev = 0.0, worst = INFINITY;
+  std::string dat = "# EHD e(St), eps = 1e-4, n = 80\n# columns: St,e\n";
+  for (const auto& q : pts) {
+    worst = std::min(worst, q.r.e - prev);
+    prev = q.r.e;
+    dat += fmt("%.8g,", q.St) + fmt("%.8g\n", q.r.e);
+    res.items.push_back({fmt("e(St = %g)", q.St), q.r.e, NAN, NAN, Compare::report, ""});
+  }
+  res.items.push_back({"smallest increase of e between successive St", worst, 0.0, 0.0, Compare::above,
+                       "e increases with St"});
+  res.items.push_back({"e(St = 1e4)", pts.back().r.e, 0.97, 0.0, Compare::above,
+                       "e -> 1 as St -> infinity (losses ~ ln(1/h)/St)"});
+  if (!ctx.report_dir.empty()) {
+    const auto dir = ctx.figure_dir();
+    ensure_directory(dir);
+    write_file_atomic(dir / "ehd_threshold.dat", dat);
+    Figure f;
+    f.png = dir / "ehd_threshold.png";
+    f.title = "EHD collision (Davis, Serayssol & Hinch 1986): e(St), eps = 1e-4";
+    f.xlabel = "St";
+    f.ylabel = "e";
+    f.logx = true;
+    f.yrange = "[0:1]";
+    f.preamble = {"set arrow from " + fmt("%g", St_c) + ",0 to " + fmt("%g", St_c) + ",1 nohead dt 2"};
+    f.series = {{"ehd_threshold.dat", "1:2", "EHD model", "linespoints lw 2 pt 7", ""}};
+    const auto r = make_figure(f);
+    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
+                           "e(St) with the critical St (dashed).", r.made, r.message});
+  }
+  return res;
+}
+
+// Mesh, tolerance and domain independence of e at St = 30, eps = 1e-4: each
+// variant within 1% of the reference (n = 240, rtol 1e-7, rho_max = 30).
+CheckResult check_ehd_convergence(const CheckContext&) {
+  CheckResult res;
+  res.summary = "EHD model, St = 30, eps = 1e-4: e on grids n = 60, 120, 240, tolerances 1e-6, 1e-8, rho_max 15, 60.";
+  EhdParams p;
+  p.St = 30.0;
+  p.epsilon = kEps;
+  auto e_of = [&](int n, double rtol, double rho_max) {
+    EhdParams q = p;
+    q.grid.n = n;
+    q.rtol = rtol;
+    q.grid.rho_max = rho_max;
+    return simulate_ehd(q).e;
+  };
+  const double e60 = e_of(60, 1e-7, 30), e120 = e_of(120, 1e-7, 30), e240 = e_of(240, 1e-7, 30);
+  res.items.push_back({"e, n = 240 (reference)", e240, NAN, NAN, Compare::report, ""});
+  res.items.push_back({"e, n = 60", e60, e240, 1e-2, Compare::rel, "mesh independence to 1%"});
+  res.items.push_back({"e, n = 120", e120, e240, 1e-2, Compare::rel, "mesh independence to 1%"});
+  const double order = std::log(std::abs(e60 - e120) / std::abs(e120 - e240)) / std::log(2.0);
+  res.items.push_back({"observed order of e in n", order, NAN, NAN, Compare::report,
+                       "finite volumes + piecewise-linear Boussinesq: ~2 expected"});
+  res.items.push_back({"e, n = 120, rtol 1e-6", e_of(120, 1e-6, 30), e120, 1e-2, Compare::rel,
+                       "tolerance independence to 1%"});
+  res.items.push_back({"e, n = 120, rtol 1e-8", e_of(120, 1e-8, 30), e120, 1e-2, Compare::rel,
+                       "tolerance independence to 1%"});
+  res.items.push_back({"e, n = 120, rho_max = 15", e_of(120, 1e-7, 15), e120, 1e-2, Compare::rel,
+                       "outer boundary p = 0 far enough"});
+  res.items.push_back({"e, n = 120, rho_max = 60", e_of(120, 1e-7, 60), e120, 1e-2, Compare::rel,
+                       "outer boundary p = 0 far enough"});
+  return res;
+}
+
+// Energy: KE_in = KE_out + dissipated + elastic (+ the initial elastic energy),
+// exact for the semi-discrete system (the symmetrised Boussinesq matrix and
+// the finite-volume flux satisfy the identity in ehd.hpp), so what is left is
+// the time-integration error: bounded by 20 rtol (global error of ~5e3 steps;
+// measured 2-3 rtol).
+CheckResult check_ehd_energy(const CheckContext&) {
+  CheckResult res;
+  res.summary = "EHD model, eps = 1e-4, n = 120: energy bookkeeping at two tolerances and two St.";
+  for (double St : {15.0, 100.0})
+    for (double rtol : {1e-6, 1e-8}) {
+      EhdParams p;
+      p.St = St;
+      p.epsilon = kEps;
+      p.grid.n = 120;
+      p.rtol = rtol;
+      const auto r = simulate_ehd(p);
+      char name[96];
+      std::snprintf(name, sizeof name, "St = %g, rtol = %g: max |balance| / KE_in", St, rtol);
+      res.items.push_back({name, r.energy_error, 20 * rtol, 0.0, Compare::below, "within 20 rtol"});
+      std::snprintf(name, sizeof name, "St = %g, rtol = %g: dissipated / KE_in", St, rtol);
+      res.items.push_back({name, r.dissipated / r.ke_in, NAN, NAN, Compare::report,
+                           fmt("KE_out/KE_in = e^2 = %.5f", r.ke_out / r.ke_in) +
+                               fmt(", elastic left %.2g", r.elastic_end / r.ke_in) +
+                               fmt(", peak elastic %.4f", r.elastic_max / r.ke_in)});
+    }
+  return res;
+}
+
+}  // namespace bouncekit::verify
