@@ -136,9 +136,14 @@ EhdOperator::EhdOperator(int n, double rho_max, double rho_a) : n_(n), rho_a_(rh
   for (int i = 0; i <= N; ++i) I->half_rho2[i] = 0.5 * r[i] * r[i];
   I->A.resize(N);
   I->s.resize(N);
+  // Faces: rho_f,k^2 = rho_k^2 + rho_k L + L^2/3 (L = rho_{k+1} - rho_k), which
+  // makes each control area equal the mass of its hat function, Int hat_i rho
+  // drho (the midpoint to second order; rho_1/sqrt(3) next to the axis).
+  // Then A K is symmetric up to quadrature error, including the axis row.
   double prev = 0.0;
   for (int i = 0; i < N; ++i) {
-    const double rf = 0.5 * (r[i] + r[i + 1]);
+    const double L = r[i + 1] - r[i];
+    const double rf = std::sqrt(r[i] * r[i] + r[i] * L + L * L / 3.0);
     I->A[i] = 0.5 * (rf * rf - prev * prev);
     I->s[i] = rf * rf / (3.0 * (r[i + 1] * r[i + 1] - r[i] * r[i]));
     prev = rf;
