@@ -5,6 +5,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/Dense>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <sundials/sundials_context.hpp>
@@ -12,6 +14,49 @@
 #include "bouncekit/error.hpp"
 
 namespace bouncekit::reduced {
+
+namespace {
+// A SUNLinearSolver (direct, matrix-based) over Eigen's PartialPivLU of the dense SUNMatrix.
+struct EigenLu {
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+};
+SUNLinearSolver_Type eigen_lu_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID eigen_lu_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int eigen_lu_setup(SUNLinearSolver S, SUNMatrix A) {
+  auto* c = static_cast<EigenLu*>(S->content);
+  const auto n = SUNDenseMatrix_Rows(A);
+  c->lu.compute(Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(A), n, n));  // column-major, as SUNDIALS
+  const auto d = c->lu.matrixLU().diagonal();
+  for (Eigen::Index i = 0; i < d.size(); ++i)
+    if (d[i] == 0.0 || !std::isfinite(d[i])) return SUNLS_LUFACT_FAIL;  // > 0: recoverable, CVODE retries
+  return SUNLS_SUCCESS;
+}
+int eigen_lu_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+  auto* c = static_cast<EigenLu*>(S->content);
+  const auto n = N_VGetLength(b);
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n) =
+      c->lu.solve(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n));
+  return SUNLS_SUCCESS;
+}
+int eigen_lu_free(SUNLinearSolver S) {
+  if (!S) return SUNLS_SUCCESS;
+  delete static_cast<EigenLu*>(S->content);
+  S->content = nullptr;
+  SUNLinSolFreeEmpty(S);
+  return SUNLS_SUCCESS;
+}
+SUNLinearSolver make_eigen_lu(SUNContext ctx) {
+  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+  if (!S) return nullptr;
+  S->ops->gettype = eigen_lu_type;
+  S->ops->getid = eigen_lu_id;
+  S->ops->setup = eigen_lu_setup;
+  S->ops->solve = eigen_lu_solve;
+  S->ops->free = eigen_lu_free;
+  S->content = new EigenLu;
+  return S;
+}
+}  // namespace
 
 struct Cvode::Impl {
   int n;
@@ -64,7 +109,8 @@ struct Cvode::Impl {
   }
 };
 
-Cvode::Cvode(int n, Rhs rhs, double t0, std::span<const double> y0) : impl_(std::make_unique<Impl>(n)) {
+Cvode::Cvode(int n, Rhs rhs, double t0, std::span<const double> y0, DenseSolver solver)
+    : impl_(std::make_unique<Impl>(n)) {
   auto& I = *impl_;
   I.rhs = std::move(rhs);
   I.t = t0;
@@ -80,7 +126,7 @@ Cvode::Cvode(int n, Rhs rhs, double t0, std::span<const double> y0) : impl_(std:
   I.check(CVodeSetUserData(I.mem, &I), "CVodeSetUserData");
   I.A = SUNDenseMatrix(n, n, I.ctx);
   if (!I.A) throw NumericalError("SUNDenseMatrix failed");
-  I.LS = SUNLinSol_Dense(I.y, I.A, I.ctx);
+  I.LS = solver == DenseSolver::eigen_lu ? make_eigen_lu(I.ctx) : SUNLinSol_Dense(I.y, I.A, I.ctx);
   if (!I.LS) throw NumericalError("SUNLinSol_Dense failed");
   I.check(CVodeSetLinearSolver(I.mem, I.LS, I.A), "CVodeSetLinearSolver");
 }

@@ -422,7 +422,8 @@ EhdResult simulate_ehd(const EhdParams& p, std::shared_ptr<const EhdOperator> op
     for (int i = 0; i < N; ++i) y0[i] = Pv[i];
   }
 
-  Cvode cv(n, [&sys](double, const double* y, double* f) { return sys.rhs(y, f); }, 0.0, y0);
+  Cvode cv(n, [&sys](double, const double* y, double* f) { return sys.rhs(y, f); }, 0.0, y0,
+           rigid ? Cvode::DenseSolver::sundials : Cvode::DenseSolver::eigen_lu);
   std::vector<double> atol(n);
   for (int i = 0; i < n; ++i) atol[i] = p.rtol * 1e-3;  // pressure, in mu V R/x0^2 (>= O(1) where it matters)
   atol[iX] = p.rtol * 1e-5;                              // gaps down to ~1e-4 x0

@@ -43,7 +43,7 @@ BOOST_AUTO_TEST_CASE(boussinesq_operator_matches_hertz) {
 }
 
 // Quasi-steady rigid film: second-order grid error against the exact
-// truncated-domain force; 0.1% at n = 160 (tolerance 0.2%), ratio ~4 on halving.
+// truncated-domain force; 0.13% at n = 160 (tolerance 0.2%), ratio ~4 on halving.
 BOOST_AUTO_TEST_CASE(rigid_film_force_second_order) {
   EhdOperator coarse(80, 30.0, 0.02), fine(160, 30.0, 0.02);
   for (double X : {1.0, 0.01}) {
@@ -72,7 +72,7 @@ BOOST_AUTO_TEST_CASE(analytic_jacobian_matches_difference_quotients) {
 }
 
 // Energy identity exact for the semi-discrete system: the residual is the
-// time-integration error, measured 2-3 rtol; bound 20 rtol.
+// time-integration error, measured 1-5 rtol; bound 20 rtol.
 BOOST_AUTO_TEST_CASE(energy_balance_within_integration_tolerance) {
   for (double rtol : {1e-6, 1e-8}) {
     EhdParams p = params(30, 1e-4, 60);

@@ -26,7 +26,7 @@ std::string fmt(const char* f, double a) {
 // Rigid limit. (1) The discrete quasi-steady film force against the lubrication
 // force 6 pi mu R^2 V/x (= 1/X in model units) and against the exact
 // solution on the truncated domain (p = 0 at rho_max): the latter isolates
-// the grid error (second order; 0.1% measured at n = 160), the former adds
+// the grid error (second order; 0.13% measured at n = 160), the former adds
 // the truncation 2X/(X + rho_max^2/2) <= 0.44% at X = 1. (2) Dynamics: a rigid
 // sphere (eps = 0) stalls at X_f = exp(-St) (St dX'/dT = -X'/X); the elastic
 // code with eps = 1e-8 must give the same (deformation ~ eps X^{-3/2} <= 1e-5).
@@ -42,9 +42,9 @@ CheckResult check_ehd_rigid_limit(const CheckContext&) {
     const double F = op->rigid_force(X, -1.0);
     res.items.push_back({fmt("force at X = %g vs exact truncated-domain film", X), F,
                          op->rigid_force_exact_truncated(X, -1.0), 2e-3, Compare::rel,
-                         "grid error of the finite-volume film, second order (0.1% at n = 160)"});
+                         "grid error of the finite-volume film, second order (0.13% at n = 160)"});
     res.items.push_back({fmt("force at X = %g vs 6 pi mu R^2 V/x", X), F, 1.0 / X, 6e-3, Compare::rel,
-                         "grid (0.1%) + truncation at rho_max = 30 (<= 0.44%)"});
+                         "grid (0.13%) + truncation at rho_max = 30 (<= 0.44%)"});
   }
   const EhdResult rigid = simulate_ehd(p, op);
   res.items.push_back({"eps = 0, St = 5: ln(X_f)/(-St)", std::log(rigid.x_min) / -p.St, 1.0, 5e-3, Compare::rel,
@@ -146,7 +146,7 @@ CheckResult check_ehd_convergence(const CheckContext&) {
 // exact for the semi-discrete system (the symmetrised Boussinesq matrix and
 // the finite-volume flux satisfy the identity in ehd.hpp), so what is left is
 // the time-integration error: bounded by 20 rtol (global error of ~5e3 steps;
-// measured 2-3 rtol).
+// measured 1-5 rtol).
 CheckResult check_ehd_energy(const CheckContext&) {
   CheckResult res;
   res.summary = "EHD model, eps = 1e-4, n = 120: energy bookkeeping at two tolerances and two St.";

@@ -21,8 +21,13 @@ class Cvode {
 
   enum class Status { step, root, stop_time };
 
+  // Direct solvers for the dense Newton matrix: SUNDIALS' own (unblocked; right for
+  // the tiny systems) or Eigen's blocked partial-pivoting LU (for n ~ 100+,
+  // where SUNDIALS' factorisation dominates the run time).
+  enum class DenseSolver { sundials, eigen_lu };
+
   // BDF with a dense direct linear solver (the problems here are tiny and stiff near contact).
-  Cvode(int n, Rhs rhs, double t0, std::span<const double> y0);
+  Cvode(int n, Rhs rhs, double t0, std::span<const double> y0, DenseSolver solver = DenseSolver::sundials);
   ~Cvode();
   Cvode(Cvode&&) noexcept;
   Cvode& operator=(Cvode&&) noexcept;
