@@ -7,6 +7,7 @@ add_library(bouncekit_reduced
   src/added_mass_exact.cpp
   src/history.cpp
   src/sphere_wall.cpp
+  src/ehd.cpp
   src/dimensional.cpp
   src/sweep.cpp
   src/output.cpp
@@ -14,5 +15,5 @@ add_library(bouncekit_reduced
 target_include_directories(bouncekit_reduced PUBLIC include)
 target_link_libraries(bouncekit_reduced
   PUBLIC bouncekit_core GSL::gsl
-  PRIVATE bouncekit_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  PRIVATE bouncekit_warnings Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense Threads::Threads)

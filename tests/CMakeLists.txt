@@ -46,6 +46,7 @@ bouncekit_test(unit.sweep SOURCE unit/test_sweep.cpp LABELS unit LIBS bouncekit_
 bouncekit_test(unit.core SOURCE unit/test_core.cpp LABELS unit LIBS bouncekit_core)
 bouncekit_test(unit.added_mass_exact SOURCE unit/test_added_mass_exact.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.history SOURCE unit/test_history.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.ehd SOURCE unit/test_ehd.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 
 # --- regression: whole-model behaviour ---------------------------------------
 bouncekit_test(regression.physics SOURCE regression/test_physics.cpp LABELS regression
@@ -73,7 +74,7 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
-              infer-roughness)
+              infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()

@@ -9,6 +9,7 @@ add_library(bouncekit_verify
   src/check_added_mass_exact.cpp
   src/check_history.cpp
   src/check_infer_roughness.cpp
+  src/check_ehd.cpp
   src/figures.cpp
   src/report.cpp)
 target_include_directories(bouncekit_verify PUBLIC include)

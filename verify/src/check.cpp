@@ -79,6 +79,10 @@ const std::vector<Check>& all_checks() {
       {"history-roughness", "Fig. 23 with and without the history force: intercept shift", check_history_roughness},
       {"infer-roughness", "Roughness inferred from eps, and Monte-Carlo bands, against known answers",
        check_infer_roughness},
+      {"ehd-rigid-limit", "EHD film: rigid limit recovers the lubrication force 6 pi mu R^2 V/x", check_ehd_rigid_limit},
+      {"ehd-threshold", "EHD collision: critical St for rebound (Davis et al. 1986) and e(St) -> 1", check_ehd_threshold},
+      {"ehd-convergence", "EHD collision: e independent of grid, tolerance and outer radius to 1%", check_ehd_convergence},
+      {"ehd-energy", "EHD collision: kinetic energy in = out + dissipated + elastic", check_ehd_energy},
   };
   return checks;
 }

@@ -81,5 +81,9 @@ CheckResult check_history_startup(const CheckContext&);
 CheckResult check_history_kernel(const CheckContext&);
 CheckResult check_history_roughness(const CheckContext&);
 CheckResult check_infer_roughness(const CheckContext&);
+CheckResult check_ehd_rigid_limit(const CheckContext&);
+CheckResult check_ehd_threshold(const CheckContext&);
+CheckResult check_ehd_convergence(const CheckContext&);
+CheckResult check_ehd_energy(const CheckContext&);
 
 }  // namespace bouncekit::verify
