@@ -48,7 +48,8 @@ FigureRef to_ref(const FigureOut& f, const fs::path& report_dir) {
 }
 
 std::vector<FigureOut> sweep_figures(const std::vector<SweepRow>& rows, const reduced::SphereWallParams& base,
-                                     const fs::path& dir, const std::string& stem) {
+                                     const fs::path& dir, const std::string& stem,
+                                     const std::vector<Series>& theory) {
   ensure_directory(dir);
   std::vector<FigureOut> out;
   const std::string params = "# rho_p/rho_f = " + g(base.rho_ratio) + ", e_dc = " + g(base.e_dc) +
@@ -89,6 +90,7 @@ std::vector<FigureOut> sweep_figures(const std::vector<SweepRow>& rows, const re
       f.series.push_back({by_h, which == 0 ? "1:3" : "2:3", "h_min/a = " + label(hmins[k]),
                           "linespoints lw 2 pt 7 ps 0.6 lt " + std::to_string(k + 1), "index " + std::to_string(k)});
     f.series.push_back({"", "exp(-35/x)", "Legendre et al. 2006, beta = 35", "lines lw 2 dt 2 lc rgb 'black'", ""});
+    if (which == 0) f.series.insert(f.series.end(), theory.begin(), theory.end());
     const PlotResult r = make_figure(f);
     out.push_back({f.png.string(),
                    which == 0 ? "Reduced model: eps/e_dc against St for each roughness height (compare Fig. 19)."

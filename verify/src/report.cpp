@@ -8,6 +8,7 @@
 #include "bouncekit/atomic_file.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/dimensional.hpp"
+#include "bouncekit/reduced/ehd.hpp"
 #include "bouncekit/reduced/output.hpp"
 #include "bouncekit/reduced/sweep.hpp"
 #include "bouncekit/verify/check.hpp"
@@ -171,11 +172,21 @@ bool write_report(const ReportOptions& o) {
   const auto hmin = reduced::parse_range(o.full ? "1e-6:1e-1:21log" : "1e-5:1e-2:7log", "hmin");
   const auto rows = reduced::run_sweep(St, hmin, base, o.jobs);
   reduced::write_sweep_csv(o.out / "sweep.csv", rows, base, "bouncekit report");
+  // The EHD theory of Davis, Serayssol & Hinch (1986) for the Fig. 19 comparison:
+  // e(St) of an elastic sphere through a thin film (e_dc = 1 in that model).
+  std::vector<Series> theory;
+  for (double eps : {1e-4, 1e-6}) {
+    char name[64], title[96];
+    std::snprintf(name, sizeof name, "ehd_curve_eps%g.dat", eps);
+    std::snprintf(title, sizeof title, "EHD theory (Davis et al. 1986), epsilon = %g", eps);
+    reduced::write_ehd_curve_dat(figdir / name, eps, 5.0, 2000.0, o.full ? 100 : 16, o.jobs);
+    theory.push_back({name, "1:2", title, "lines lw 3 lc rgb 'gray30' dt " + std::string(eps > 1e-5 ? "1" : "4"), ""});
+  }
   Section sweep{"Reduced-model sweep (St_t × h_min)",
                 "rho_p/rho_f = 8.342 (steel in oil, §5.3), e_dc = 0.97, added mass from the fit eq 5.4, h0 = 20a. " +
                     std::to_string(rows.size()) + " runs; the table is sweep.csv.",
                 {}, {}, {}, {}};
-  for (const auto& f : sweep_figures(rows, base, figdir)) sweep.figures.push_back(to_ref(f, o.out));
+  for (const auto& f : sweep_figures(rows, base, figdir, "sweep", theory)) sweep.figures.push_back(to_ref(f, o.out));
   secs.push_back(sweep);
 
   // A single dimensional run, the analogue of the paper's Fig. 12.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/sweep.hpp"
 #include "bouncekit/verify/check.hpp"
 
@@ -18,8 +19,11 @@ struct FigureOut {
   std::string message;
 };
 
+// `theory` curves (data files in `dir`, columns St, e/e_dc) are drawn on the
+// eps/e_dc-against-St figure, e.g. the EHD theory of Davis et al. (1986).
 std::vector<FigureOut> sweep_figures(const std::vector<reduced::SweepRow>& rows, const reduced::SphereWallParams& base,
-                                     const std::filesystem::path& dir, const std::string& stem = "sweep");
+                                     const std::filesystem::path& dir, const std::string& stem = "sweep",
+                                     const std::vector<Series>& theory = {});
 
 FigureRef to_ref(const FigureOut& f, const std::filesystem::path& report_dir);
 
