@@ -133,11 +133,7 @@ CheckResult check_added_mass_exact(const CheckContext& ctx) {
                       "largest just before contact, and larger for the exact C_M than for the fit.");
 
   if (!ctx.report_dir.empty()) {
-    const auto dir = ctx.figure_dir();
-    ensure_directory(dir);
-    write_file_atomic(dir / "added_mass_exact.dat", dat);
     Figure f;
-    f.png = dir / "added_mass_exact.png";
     f.title = "Added mass of a sphere moving normal to a wall (cf. paper Fig. 22)";
     f.xlabel = "h/a";
     f.ylabel = "C_M";
@@ -146,9 +142,8 @@ CheckResult check_added_mass_exact(const CheckContext& ctx) {
     f.series = {{"added_mass_exact.dat", "1:2", "exact image series", "lines lw 3", ""},
                 {"added_mass_exact.dat", "1:3", "fit, eq 5.4", "lines lw 2 dt 2", ""},
                 {"added_mass_exact.dat", "1:4", "Milne-Thomson, leading image", "lines lw 2 dt 3", ""}};
-    const auto r = make_figure(f);
-    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
-                           "C_M(h): exact image series against eq 5.4 and the leading image term.", r.made, r.message});
+    res.figures.push_back(draw_figure(ctx, "added_mass_exact.dat", dat, "added_mass_exact.png", f,
+                                      "C_M(h): exact image series against eq 5.4 and the leading image term."));
   }
   return res;
 }

@@ -90,11 +90,7 @@ CheckResult check_ehd_threshold(const CheckContext& ctx) {
   res.items.push_back({"e(St = 1e4)", pts.back().r.e, 0.97, 0.0, Compare::above,
                        "e -> 1 as St -> infinity (losses ~ ln(1/h)/St)"});
   if (!ctx.report_dir.empty()) {
-    const auto dir = ctx.figure_dir();
-    ensure_directory(dir);
-    write_file_atomic(dir / "ehd_threshold.dat", dat);
     Figure f;
-    f.png = dir / "ehd_threshold.png";
     f.title = "EHD collision (Davis, Serayssol & Hinch 1986): e(St), eps = 1e-4";
     f.xlabel = "St";
     f.ylabel = "e";
@@ -102,9 +98,8 @@ CheckResult check_ehd_threshold(const CheckContext& ctx) {
     f.yrange = "[0:1]";
     f.preamble = {"set arrow from " + fmt("%g", St_c) + ",0 to " + fmt("%g", St_c) + ",1 nohead dt 2"};
     f.series = {{"ehd_threshold.dat", "1:2", "EHD model", "linespoints lw 2 pt 7", ""}};
-    const auto r = make_figure(f);
-    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
-                           "e(St) with the critical St (dashed).", r.made, r.message});
+    res.figures.push_back(draw_figure(ctx, "ehd_threshold.dat", dat, "ehd_threshold.png", f,
+                                      "e(St) with the critical St (dashed)."));
   }
   return res;
 }

@@ -91,11 +91,7 @@ CheckResult check_history_startup(const CheckContext& ctx) {
   }
   res.notes.push_back(kHistoryWallNote);
   if (!ctx.report_dir.empty()) {
-    const auto dir = ctx.figure_dir();
-    ensure_directory(dir);
-    write_file_atomic(dir / "history_startup.dat", dat);
     Figure f;
-    f.png = dir / "history_startup.png";
     f.title = "Sphere released from rest: Basset start-up against the closed form";
     f.xlabel = "t / St_t";
     f.ylabel = "U / V_t";
@@ -109,11 +105,9 @@ CheckResult check_history_startup(const CheckContext& ctx) {
       f.series.push_back({"history_startup.dat", "1:3", "closed form", "points pt 6 ps 0.5 lc rgb 'black'", idx + " every 20"});
     }
     f.series.push_back({"history_startup.dat", "1:4", "no history force", "lines lw 1 dt 2 lc rgb 'gray'", "index 0"});
-    const auto pr = make_figure(f);
-    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
-                           "Start-up with the Basset force: CVODE with the exponential-sum kernel against the "
-                           "Laplace-transform solution.",
-                           pr.made, pr.message});
+    res.figures.push_back(draw_figure(ctx, "history_startup.dat", dat, "history_startup.png", f,
+                                      "Start-up with the Basset force: CVODE with the exponential-sum kernel "
+                                      "against the Laplace-transform solution."));
   }
   return res;
 }
@@ -143,11 +137,7 @@ CheckResult check_history_kernel(const CheckContext& ctx) {
     dat += "\n\n";
   }
   if (!ctx.report_dir.empty()) {
-    const auto dir = ctx.figure_dir();
-    ensure_directory(dir);
-    write_file_atomic(dir / "history_kernel.dat", dat);
     Figure f;
-    f.png = dir / "history_kernel.png";
     f.title = "Relative error of the exponential-sum history kernel";
     f.xlabel = "lag t [a/V_t]";
     f.ylabel = "K(t) sqrt(t) - 1";
@@ -155,9 +145,8 @@ CheckResult check_history_kernel(const CheckContext& ctx) {
     f.key = "bottom left";
     for (int k = 0; k < 3; ++k)
       f.series.push_back({"history_kernel.dat", "1:2", ranges[k].what, "lines lw 2", "index " + std::to_string(k)});
-    const auto pr = make_figure(f);
-    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
-                           "Kernel approximation error over the fitted lag ranges.", pr.made, pr.message});
+    res.figures.push_back(draw_figure(ctx, "history_kernel.dat", dat, "history_kernel.png", f,
+                                      "Kernel approximation error over the fitted lag ranges."));
   }
   return res;
 }
@@ -202,11 +191,7 @@ CheckResult check_history_roughness(const CheckContext& ctx) {
                          Compare::report, fmt("eps %.5f -> %.5f", y0.front(), y1.front())});
   }
   if (!ctx.report_dir.empty()) {
-    const auto dir = ctx.figure_dir();
-    ensure_directory(dir);
-    write_file_atomic(dir / "history_roughness.dat", dat);
     Figure f;
-    f.png = dir / "history_roughness.png";
     f.title = "eps against h_min with (dashed) and without (solid) the history force (cf. paper Fig. 23)";
     f.xlabel = "h_min / a";
     f.ylabel = "eps";
@@ -220,10 +205,8 @@ CheckResult check_history_roughness(const CheckContext& ctx) {
       f.series.push_back({"history_roughness.dat", "1:3", fmt("St_t = %g + history", stokes[i]),
                           "linespoints lw 2 dt 2 pt 6" + lc, idx});
     }
-    const auto pr = make_figure(f);
-    res.figures.push_back({std::filesystem::relative(f.png, ctx.report_dir).string(),
-                           "Fig. 23 recomputed with the isolated-sphere history force (its wall correction is unknown).",
-                           pr.made, pr.message});
+    res.figures.push_back(draw_figure(ctx, "history_roughness.dat", dat, "history_roughness.png", f,
+                                      "Fig. 23 recomputed with the isolated-sphere history force (its wall correction is unknown)."));
   }
   return res;
 }
