@@ -166,6 +166,10 @@ CheckResult check_history_roughness(const CheckContext& ctx) {
   res.summary = "Fig. 23 with and without the isolated-sphere history force: eps against ln(h_min/a), 7 roughness "
                 "heights 1e-5..1e-2 a per St_t, rho_p/rho_f = 8.342, e_dc = 0.97, C_M from eq 5.4.";
   res.notes.push_back(kHistoryWallNote);
+  res.notes.push_back("Finding: §5.3 attributes the CFD's lower intercepts to the neglected history force, but the "
+                      "isolated-sphere Basset force raises the model's eps (it resists the film's deceleration of the "
+                      "sphere as it resists any change of velocity), moving the model further from the CFD. In this "
+                      "model the history term does not explain that gap; a wall-corrected kernel might.");
   std::string dat = "# bouncekit: eps against h_min/a without and with the history force (cf. paper Fig. 23)\n"
                     "# note: " + std::string(kHistoryWallNote) + "\n# columns: h_min/a, eps (none), eps (history); one block per St_t\n";
   for (std::size_t i = 0; i < stokes.size(); ++i) {
