@@ -1,0 +1,116 @@
+#include "bouncekit/cfd/grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bouncekit/error.hpp"
+#include "bouncekit/format.hpp"
+
+namespace bouncekit::cfd {
+
+std::string to_string(Geometry g) { return g == Geometry::planar ? "planar" : "axisymmetric"; }
+
+double Axis::centre_gap(int i) const {
+  const int n = cells();
+  if (i <= 0) return centre[0] - face[0];
+  if (i >= n) return face[n] - centre[n - 1];
+  return centre[i] - centre[i - 1];
+}
+
+double Axis::min_width() const {
+  double w = width(0);
+  for (int i = 1; i < cells(); ++i) w = std::min(w, width(i));
+  return w;
+}
+
+double Axis::max_ratio() const {
+  double r = 1.0;
+  for (int i = 1; i < cells(); ++i) r = std::max({r, width(i) / width(i - 1), width(i - 1) / width(i)});
+  return r;
+}
+
+Axis Axis::from_faces(std::vector<double> faces) {
+  if (faces.size() < 2) throw InputError("grid axis: need at least 2 faces (1 cell)");
+  for (std::size_t i = 1; i < faces.size(); ++i)
+    if (!(faces[i] > faces[i - 1]))
+      throw InputError("grid axis: faces must increase strictly (face " + std::to_string(i) + " at " +
+                       fmt_g(faces[i]) + " after " + fmt_g(faces[i - 1]) + ")");
+  Axis a;
+  a.face = std::move(faces);
+  a.centre.resize(a.face.size() - 1);
+  for (std::size_t i = 0; i + 1 < a.face.size(); ++i) a.centre[i] = 0.5 * (a.face[i] + a.face[i + 1]);
+  return a;
+}
+
+Axis make_axis(double origin, const std::vector<Segment>& segments) {
+  if (segments.empty()) throw InputError("grid axis: no segments");
+  std::vector<double> f{origin};
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Segment& g = segments[s];
+    if (!(g.length > 0) || g.cells < 1 || !(g.ratio > 0))
+      throw InputError("grid segment " + std::to_string(s + 1) + ": need length > 0, cells >= 1, ratio > 0");
+    // First cell w0 with w0 (1 + q + ... + q^{n-1}) = length.
+    const double q = g.ratio;
+    const double w0 = std::abs(q - 1.0) < 1e-12 ? g.length / g.cells : g.length * (q - 1.0) / (std::pow(q, g.cells) - 1.0);
+    const double start = f.back();
+    double w = w0, x = start;
+    for (int i = 0; i < g.cells - 1; ++i) {
+      x += w;
+      f.push_back(x);
+      w *= q;
+    }
+    f.push_back(start + g.length);  // the segment ends exactly where it should
+  }
+  return Axis::from_faces(std::move(f));
+}
+
+Axis make_refined_axis(double lo, double hi, double focus, double band, double fine, double coarse, double growth) {
+  if (!(hi > lo) || !(focus >= lo && focus <= hi) || !(band >= 0) || !(fine > 0) || !(coarse >= fine) ||
+      !(growth > 1.0))
+    throw InputError("refined grid axis: need lo < focus-range < hi, band >= 0, 0 < fine <= coarse, growth > 1");
+  // Build outward from the band on each side, then map exactly onto [lo, hi].
+  auto side = [&](double length) {
+    std::vector<double> w;  // widths outward from the band edge
+    double used = 0.0, cur = fine;
+    while (used < length) {
+      cur = std::min(cur * growth, coarse);
+      w.push_back(cur);
+      used += cur;
+    }
+    if (!w.empty()) {
+      const double scale = length / used;  // shrink all cells a little so the side fits exactly
+      for (double& x : w) x *= scale;
+    }
+    return w;
+  };
+  const double b_lo = std::max(lo, focus - 0.5 * band), b_hi = std::min(hi, focus + 0.5 * band);
+  const int nb = std::max(1, int(std::lround((b_hi - b_lo) / fine)));
+  std::vector<double> f;
+  const auto left = side(b_lo - lo);
+  double x = lo;
+  f.push_back(x);
+  for (auto it = left.rbegin(); it != left.rend(); ++it) f.push_back(x += *it);
+  f.back() = b_lo;
+  for (int i = 1; i <= nb; ++i) f.push_back(b_lo + (b_hi - b_lo) * double(i) / nb);
+  x = b_hi;
+  for (double w : side(hi - b_hi)) f.push_back(x += w);
+  f.back() = hi;
+  if (f.size() >= 2 && f[f.size() - 2] >= hi) f.erase(f.end() - 2);
+  return Axis::from_faces(std::move(f));
+}
+
+Grid::Grid(Axis axis1, Axis axis2, Geometry geometry)
+    : a1_(std::move(axis1)), a2_(std::move(axis2)), geometry_(geometry) {
+  if (geometry_ == Geometry::axisymmetric && std::abs(a2_.lo()) > 1e-14 * (a2_.hi() - a2_.lo()))
+    throw InputError("axisymmetric grid: the radial axis must start at r = 0 (it starts at " + fmt_g(a2_.lo()) + ")");
+  const bool axi = geometry_ == Geometry::axisymmetric;
+  m_centre_.resize(a2_.cells());
+  m_face_.resize(a2_.cells() + 1);
+  for (int j = 0; j < a2_.cells(); ++j) m_centre_[j] = axi ? a2_.centre[j] : 1.0;
+  for (int j = 0; j <= a2_.cells(); ++j) m_face_[j] = axi ? a2_.face[j] : 1.0;
+}
+
+const char* Grid::name1() const { return geometry_ == Geometry::planar ? "x" : "z"; }
+const char* Grid::name2() const { return geometry_ == Geometry::planar ? "y" : "r"; }
+
+}  // namespace bouncekit::cfd
