@@ -6,6 +6,7 @@ add_library(bouncekit_core
   src/versions.cpp
   src/gnuplot.cpp
   src/progress.cpp
+  src/checkpoint.cpp
   ${BOUNCEKIT_VERSION_CPP})
 add_dependencies(bouncekit_core bouncekit_version_stamp)
 target_include_directories(bouncekit_core PUBLIC include)

@@ -1,0 +1,142 @@
+#include "bouncekit/checkpoint.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/error.hpp"
+
+namespace bouncekit {
+namespace {
+
+constexpr char kMagic[8] = {'B', 'K', 'C', 'H', 'K', '0', '0', '1'};
+
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+struct Reader {
+  const std::string& buf;
+  std::size_t pos;
+  const std::filesystem::path& file;
+  void need(std::size_t n) const {
+    if (pos + n > buf.size()) throw InputError(file.string() + ": checkpoint is truncated");
+  }
+  template <class T>
+  T take() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, buf.data() + pos, sizeof v);
+    pos += sizeof v;
+    return v;
+  }
+  std::string bytes(std::size_t n) {
+    need(n);
+    std::string s = buf.substr(pos, n);
+    pos += n;
+    return s;
+  }
+};
+
+}  // namespace
+
+void Checkpoint::set(const std::string& name, double value) { entries_[name] = Entry{Kind::real, value, 0, {}, {}}; }
+void Checkpoint::set(const std::string& name, std::int64_t value) {
+  entries_[name] = Entry{Kind::integer, 0, value, {}, {}};
+}
+void Checkpoint::set(const std::string& name, const std::string& value) {
+  entries_[name] = Entry{Kind::text, 0, 0, value, {}};
+}
+void Checkpoint::set(const std::string& name, const std::vector<double>& values) {
+  entries_[name] = Entry{Kind::array, 0, 0, {}, values};
+}
+
+bool Checkpoint::has(const std::string& name) const { return entries_.count(name) != 0; }
+
+const Checkpoint::Entry& Checkpoint::get(const std::string& name, Kind kind) const {
+  const auto it = entries_.find(name);
+  const std::string where = source_.empty() ? std::string("checkpoint") : source_.string();
+  if (it == entries_.end()) throw InputError(where + ": no entry '" + name + "'");
+  if (it->second.kind != kind) throw InputError(where + ": entry '" + name + "' is of another kind");
+  return it->second;
+}
+
+double Checkpoint::real(const std::string& name) const { return get(name, Kind::real).r; }
+std::int64_t Checkpoint::integer(const std::string& name) const { return get(name, Kind::integer).i; }
+const std::string& Checkpoint::text(const std::string& name) const { return get(name, Kind::text).s; }
+const std::vector<double>& Checkpoint::array(const std::string& name) const { return get(name, Kind::array).a; }
+
+void Checkpoint::save(const std::filesystem::path& file) const {
+  std::string out(kMagic, sizeof kMagic);
+  put(out, std::uint64_t(entries_.size()));
+  for (const auto& [name, e] : entries_) {
+    put(out, std::uint8_t(e.kind));
+    put(out, std::uint64_t(name.size()));
+    out += name;
+    switch (e.kind) {
+      case Kind::real: put(out, e.r); break;
+      case Kind::integer: put(out, e.i); break;
+      case Kind::text:
+        put(out, std::uint64_t(e.s.size()));
+        out += e.s;
+        break;
+      case Kind::array:
+        put(out, std::uint64_t(e.a.size()));
+        out.append(reinterpret_cast<const char*>(e.a.data()), e.a.size() * sizeof(double));
+        break;
+    }
+  }
+  put(out, fnv1a(out));
+  write_file_atomic(file, out);
+}
+
+Checkpoint Checkpoint::load(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open checkpoint (missing or unreadable)");
+  const std::string buf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (buf.size() < sizeof kMagic + 16 || std::memcmp(buf.data(), kMagic, sizeof kMagic) != 0)
+    throw InputError(file.string() + ": not a bouncekit checkpoint (bad magic or too short)");
+  std::uint64_t stored;
+  std::memcpy(&stored, buf.data() + buf.size() - sizeof stored, sizeof stored);
+  const std::string body = buf.substr(0, buf.size() - sizeof stored);
+  if (fnv1a(body) != stored) throw InputError(file.string() + ": checkpoint checksum mismatch (corrupted or truncated)");
+  Reader r{body, sizeof kMagic, file};
+  Checkpoint c;
+  c.source_ = file;
+  const auto n = r.take<std::uint64_t>();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const auto kind = Kind(r.take<std::uint8_t>());
+    const auto len = r.take<std::uint64_t>();
+    const std::string name = r.bytes(len);
+    Entry e{kind, 0, 0, {}, {}};
+    switch (kind) {
+      case Kind::real: e.r = r.take<double>(); break;
+      case Kind::integer: e.i = r.take<std::int64_t>(); break;
+      case Kind::text: e.s = r.bytes(r.take<std::uint64_t>()); break;
+      case Kind::array: {
+        const auto m = r.take<std::uint64_t>();
+        const std::string raw = r.bytes(m * sizeof(double));
+        e.a.resize(m);
+        std::memcpy(e.a.data(), raw.data(), raw.size());
+        break;
+      }
+      default: throw InputError(file.string() + ": checkpoint entry '" + name + "' has an unknown kind");
+    }
+    c.entries_[name] = std::move(e);
+  }
+  if (r.pos != body.size()) throw InputError(file.string() + ": checkpoint has trailing bytes");
+  return c;
+}
+
+}  // namespace bouncekit
