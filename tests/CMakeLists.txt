@@ -48,6 +48,8 @@ bouncekit_test(unit.added_mass_exact SOURCE unit/test_added_mass_exact.cpp LABEL
 bouncekit_test(unit.history SOURCE unit/test_history.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.ehd SOURCE unit/test_ehd.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.inverse SOURCE unit/test_inverse.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.volume_fraction SOURCE unit/test_volume_fraction.cpp LABELS unit
+               LIBS bouncekit_cfd bouncekit_core GSL::gsl)
 
 # --- regression: whole-model behaviour ---------------------------------------
 bouncekit_test(regression.physics SOURCE regression/test_physics.cpp LABELS regression
