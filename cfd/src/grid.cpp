@@ -84,7 +84,8 @@ Axis make_refined_axis(double lo, double hi, double focus, double band, double f
     return w;
   };
   const double b_lo = std::max(lo, focus - 0.5 * band), b_hi = std::min(hi, focus + 0.5 * band);
-  const int nb = std::max(1, int(std::lround((b_hi - b_lo) / fine)));
+  // No band cells when the band is empty (band = 0): a zero-width cell would be rejected.
+  const int nb = b_hi > b_lo ? std::max(1, int(std::lround((b_hi - b_lo) / fine))) : 0;
   std::vector<double> f;
   const auto left = side(b_lo - lo);
   double x = lo;

@@ -57,22 +57,30 @@ double disc_rectangle_area(double cx, double cy, double R, double x0, double x1,
   pts[n++] = X1;
   sort_small(pts, n);
 
+  // The rectangle's own sides, from the unscaled coordinates, where a piece
+  // spans them whole: a control volume inside the disc then gets its own area
+  // to an ulp or two (differences of the scaled coordinates lose ~ eps |y - cy| / h).
+  const double dY = (y1 - y0) / R;
+  const bool whole_x = (x0 - cx) / R == X0 && (x1 - cx) / R == X1;
+  const double dX = (x1 - x0) / R;
+
   double area = 0.0;
   for (int k = 0; k + 1 < n; ++k) {
     const double a = pts[k], b = pts[k + 1];
     if (!(b > a)) continue;
     // Which branch of clip(+s) and clip(-s) holds on this piece: decided at its midpoint.
-    const double s = unit_chord(0.5 * (a + b));
-    int n_s = 0;  // how many times s(x) appears in the integrand
-    double c = 0.0;  // its constant part
     // Strict tests: at a tangency (Y1 = 1 with the midpoint at the top) s is the branch.
-    if (s > Y1) c += Y1;
-    else if (s < Y0) c += Y0;
-    else ++n_s;
-    if (-s < Y0) c -= Y0;
-    else if (-s > Y1) c -= Y1;
-    else ++n_s;
-    area += (n_s ? n_s * chord_integral(a, b) : 0.0) + c * (b - a);
+    const double s = unit_chord(0.5 * (a + b));
+    const int up = s > Y1 ? 1 : (s < Y0 ? 0 : -1);    // clip(+s): Y1, Y0, or s (-1)
+    const int lo = -s < Y0 ? 0 : (-s > Y1 ? 1 : -1);  // clip(-s): Y0, Y1, or -s (-1)
+    const int n_s = (up < 0) + (lo < 0);              // how many times s(x) appears in the integrand
+    double c = 0.0;                                   // its constant part
+    if (up == 1 && lo == 0) c = dY;
+    else if (up >= 0 && lo >= 0) c = 0.0;  // both clipped to the same side: empty
+    else if (up >= 0) c = up ? Y1 : Y0;
+    else if (lo >= 0) c = lo ? -Y1 : -Y0;
+    const double w = (whole_x && n == 2) ? dX : b - a;
+    area += (n_s ? n_s * chord_integral(a, b) : 0.0) + c * w;
   }
   return std::max(0.0, area) * R * R;
 }
@@ -98,13 +106,18 @@ double sphere_annulus_volume(double zc, double R, double z0, double z1, double r
   pts[n++] = Z1;
   sort_small(pts, n);
 
+  // As in the planar case: the cell's own sides where a piece spans them whole.
+  const double dp = (r1 - r0) / R, sp = (r1 + r0) / R;
+  const bool whole_z = (z0 - zc) / R == Z0 && (z1 - zc) / R == Z1;
+  const double dZ = (z1 - z0) / R;
+
   double vol = 0.0;
   for (int k = 0; k + 1 < n; ++k) {
     const double a = pts[k], b = pts[k + 1];
     if (!(b > a)) continue;
     const double m = 0.5 * (a + b), s2 = (1.0 - m) * (1.0 + m);
     if (s2 <= p0 * p0) continue;  // the sphere ends below r0 here
-    if (s2 > p1 * p1) vol += 0.5 * (p1 - p0) * (p1 + p0) * (b - a);                    // whole annulus
+    if (s2 > p1 * p1) vol += 0.5 * dp * sp * ((whole_z && n == 2) ? dZ : b - a);  // whole annulus
     else vol += 0.5 * (b - a) * ((1.0 - p0) * (1.0 + p0) - (a * a + a * b + b * b) / 3.0);  // r0 .. s(z)
   }
   return std::max(0.0, vol) * R * R * R;
