@@ -69,19 +69,51 @@ Axis make_refined_axis(double lo, double hi, double focus, double band, double f
       !(growth > 1.0))
     throw InputError("refined grid axis: need lo < focus-range < hi, band >= 0, 0 < fine <= coarse, growth > 1");
   // Build outward from the band on each side, then map exactly onto [lo, hi].
-  auto side = [&](double length) {
-    std::vector<double> w;  // widths outward from the band edge
-    double used = 0.0, cur = fine;
-    while (used < length) {
-      cur = std::min(cur * growth, coarse);
-      w.push_back(cur);
-      used += cur;
-    }
-    if (!w.empty()) {
-      const double scale = length / used;  // shrink all cells a little so the side fits exactly
-      for (double& x : w) x *= scale;
-    }
+  // Widths outward from the band edge (whose cells are `fine`) that fill
+  // `length` exactly. With n cells growing by `growth` and capped, the cap is
+  // lowered (bisection) until the sum fits; when even n cells of `fine`
+  // overshoot, the choice is between n cells shrunk below `fine` and n - 1
+  // cells stretched, and the one with the smaller neighbour ratio wins.
+  auto widths = [&](int n, double cap) {
+    std::vector<double> w;
+    double cur = fine;
+    for (int i = 0; i < n; ++i) w.push_back(cur = std::min(cur * growth, cap));
     return w;
+  };
+  auto sum = [](const std::vector<double>& w) {
+    double t = 0.0;
+    for (double x : w) t += x;
+    return t;
+  };
+  auto worst_ratio = [&](const std::vector<double>& w) {
+    double r = 1.0, prev = fine;
+    for (double x : w) r = std::max({r, x / prev, prev / x}), prev = x;
+    return r;
+  };
+  auto side = [&](double length) -> std::vector<double> {
+    if (length <= 0.0) return {};
+    int n = 1;
+    while (sum(widths(n, coarse)) < length) ++n;
+    std::vector<double> best;
+    if (double(n) * fine <= length) {
+      double c_lo = fine, c_hi = coarse;  // sum(widths(n, cap)) rises with cap from n fine to >= length
+      for (int it = 0; it < 200 && c_hi - c_lo > 1e-15 * c_hi; ++it) {
+        const double c = 0.5 * (c_lo + c_hi);
+        (sum(widths(n, c)) < length ? c_lo : c_hi) = c;
+      }
+      best = widths(n, c_hi);
+    } else {
+      best.assign(n, length / n);  // n cells below fine
+      if (n > 1) {
+        std::vector<double> fewer = widths(n - 1, coarse);
+        const double scale = length / sum(fewer);
+        for (double& x : fewer) x *= scale;
+        if (worst_ratio(fewer) < worst_ratio(best)) best = fewer;
+      }
+    }
+    const double scale = length / sum(best);  // round-off only, or the stretch chosen above
+    for (double& x : best) x *= scale;
+    return best;
   };
   const double b_lo = std::max(lo, focus - 0.5 * band), b_hi = std::min(hi, focus + 0.5 * band);
   // No band cells when the band is empty (band = 0): a zero-width cell would be rejected.
@@ -109,6 +141,12 @@ Grid::Grid(Axis axis1, Axis axis2, Geometry geometry)
   m_face_.resize(a2_.cells() + 1);
   for (int j = 0; j < a2_.cells(); ++j) m_centre_[j] = axi ? a2_.centre[j] : 1.0;
   for (int j = 0; j <= a2_.cells(); ++j) m_face_[j] = axi ? a2_.face[j] : 1.0;
+  v_span_.resize(a2_.cells() + 1);
+  for (int j = 0; j <= a2_.cells(); ++j) {
+    const double r0 = j == 0 ? a2_.face[0] : a2_.centre[j - 1];
+    const double r1 = j == a2_.cells() ? a2_.face[j] : a2_.centre[j];
+    v_span_[j] = axi ? 0.5 * (r1 - r0) * (r1 + r0) : r1 - r0;  // factored: no cancellation
+  }
 }
 
 const char* Grid::name1() const { return geometry_ == Geometry::planar ? "x" : "z"; }

@@ -410,10 +410,16 @@ BOOST_AUTO_TEST_CASE(make_axis_segments) {
 BOOST_AUTO_TEST_CASE(make_refined_axis_band_and_growth) {
   struct Case {
     double lo, hi, focus, band, fine, coarse, growth;
+    double worst = 0;  // the best neighbour ratio achievable when it must exceed growth
   };
   for (const Case c : {Case{0, 10, 3.0, 1.0, 0.01, 0.5, 1.1}, Case{-1, 1, 0.0, 0.2, 0.005, 0.05, 1.05},
                        Case{0, 1, 0.95, 0.08, 0.004, 0.1, 1.2}, Case{0, 1, 0.0, 0.1, 0.01, 0.1, 1.15},
-                       Case{0, 2, 1.0, 0.0, 0.01, 0.2, 1.1}}) {
+                       Case{0, 2, 1.0, 0.0, 0.01, 0.2, 1.1},
+                       // A side of 0.006 next to 0.004 band cells cannot obey growth 1.2: one cell
+                       // (ratio 1.5) or two (0.003 each, ratio 4/3); the least bad must be chosen.
+                       Case{0, 1, 0.95, 0.088, 0.004, 0.1, 1.2, 4.0 / 3.0},
+                       // the paper's sphere-wall grid along the axis: 0.001 cells at the contact, 4 long
+                       Case{0, 4, 0.0, 0.01, 0.001, 0.04, 1.05}}) {
     BOOST_TEST_CONTEXT("focus " << c.focus << " band " << c.band << " in [" << c.lo << ", " << c.hi << "]") {
       const Axis a = make_refined_axis(c.lo, c.hi, c.focus, c.band, c.fine, c.coarse, c.growth);
       BOOST_TEST(a.face.front() == c.lo);  // exact
@@ -429,7 +435,7 @@ BOOST_AUTO_TEST_CASE(make_refined_axis_band_and_growth) {
       const double band_in = std::min(c.hi, c.focus + 0.5 * c.band) - std::max(c.lo, c.focus - 0.5 * c.band);
       BOOST_TEST(in_band == int(std::lround(band_in / c.fine)));
       // Neighbours grow by at most `growth` (1e-9: round-off of the final rescale).
-      BOOST_TEST(a.max_ratio() <= c.growth * (1 + 1e-9));
+      BOOST_TEST(a.max_ratio() <= std::max(c.growth, c.worst) * (1 + 1e-9));
       BOOST_TEST(a.max_ratio() > 1.0);  // the stretching is really there
       for (int i = 0; i < a.cells(); ++i) BOOST_TEST(a.width(i) <= c.coarse * (1 + 1e-9));
     }
@@ -456,8 +462,8 @@ BOOST_AUTO_TEST_CASE(volumes) {
     for (int j = 0; j <= g->ny(); ++j)
       for (int i = 0; i < g->nx(); ++i) {
         sv_exact += control_volume(*g, Location::yface, i, j);
-        // Grid::v_volume is exact in planar runs; axisymmetric: r_face dr, not ∫ r dr (see volume_fraction.hpp).
-        if (!is_axi) BOOST_TEST(rel_err(g->v_volume(i, j), control_volume(*g, Location::yface, i, j)) <= 4 * kEps);
+        // Grid::v_volume is the exact integral of m(r) dr dz over the v-cell, in both geometries.
+        BOOST_TEST(rel_err(g->v_volume(i, j), control_volume(*g, Location::yface, i, j)) <= 4 * kEps);
       }
     BOOST_TEST(rel_err(sc, total) <= 1e-13);
     BOOST_TEST(rel_err(su, total) <= 1e-13);

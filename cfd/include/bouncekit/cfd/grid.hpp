@@ -76,12 +76,16 @@ class Grid {
   double yface_area(int i, int j) const { return a1_.width(i) * m_face_[j]; }  // face normal to axis 2
   // Staggered control volumes around x-face (i, j) and y-face (i, j).
   double u_volume(int i, int j) const { return a1_.centre_gap(i) * a2_.width(j) * m_centre_[j]; }
-  double v_volume(int i, int j) const { return a1_.width(i) * a2_.centre_gap(j) * m_face_[j]; }
+  // Exact: in axisymmetric runs the v-cell spans [r_{j-1}, r_j] between
+  // centres, whose integral of r dr is not r_face times the gap unless the face
+  // is midway (stretched grids); on the axis it is the half cell's r^2/2.
+  double v_volume(int i, int j) const { return a1_.width(i) * v_span_[j]; }
 
  private:
   Axis a1_, a2_;
   Geometry geometry_;
   std::vector<double> m_centre_, m_face_;
+  std::vector<double> v_span_;  // integral of m(r) dr over the v-cell around each y-face
 };
 
 // A field stored at one grid location, (i, j) with i fastest.
