@@ -4,6 +4,7 @@ add_library(bouncekit_cfd
   src/cfd.cpp
   src/grid.cpp
   src/vtk.cpp
-  src/volume_fraction.cpp)
+  src/volume_fraction.cpp
+  src/case_grid.cpp)
 target_include_directories(bouncekit_cfd PUBLIC include)
 target_link_libraries(bouncekit_cfd PUBLIC bouncekit_core PRIVATE bouncekit_warnings Eigen3::Eigen)

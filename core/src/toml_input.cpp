@@ -97,6 +97,41 @@ long long TomlReader::integer(const std::string& key, long long lo, long long hi
   return *i;
 }
 
+long long TomlReader::integer(const std::string& key, long long lo, long long hi) {
+  if (!has(key))
+    throw InputError(file_.string() + ": missing required key '" + prefix_ + key + "' (an integer in [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "])");
+  return integer(key, lo, hi, 0);
+}
+
+TomlReader TomlReader::table(const std::string& key) {
+  auto t = optional_table(key);
+  if (!t) throw InputError(file_.string() + ": missing required table [" + prefix_ + key + "]");
+  return *t;
+}
+
+std::optional<TomlReader> TomlReader::optional_table(const std::string& key) {
+  const toml::node* n = lookup(key);
+  if (!n) return std::nullopt;
+  const toml::table* t = n->as_table();
+  if (!t) throw InputError(where(key) + ": expected a table");
+  return TomlReader(*t, file_, prefix_ + key + ".");
+}
+
+std::vector<TomlReader> TomlReader::tables(const std::string& key) {
+  const toml::node* n = lookup(key);
+  std::vector<TomlReader> out;
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) throw InputError(where(key) + ": expected an array of tables, e.g. " + key + " = [{...}, {...}]");
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::table* t = (*a)[i].as_table();
+    if (!t) throw InputError(where(key) + ": element " + std::to_string(i + 1) + " is not a table");
+    out.emplace_back(*t, file_, prefix_ + key + "[" + std::to_string(i + 1) + "].");
+  }
+  return out;
+}
+
 std::string TomlReader::choice(const std::string& key, const std::vector<std::string>& allowed,
                                std::optional<std::string> fallback) {
   const toml::node* n = lookup(key);

@@ -25,6 +25,12 @@ class TomlReader {
   double real(const std::string& key, double lo, double hi);
   double real(const std::string& key, double lo, double hi, double fallback);
   long long integer(const std::string& key, long long lo, long long hi, long long fallback);
+  long long integer(const std::string& key, long long lo, long long hi);  // required
+  // A sub-table (required), an optional one, or an array of tables; the readers
+  // they return refer into this reader's document, which must outlive them.
+  TomlReader table(const std::string& key);
+  std::optional<TomlReader> optional_table(const std::string& key);
+  std::vector<TomlReader> tables(const std::string& key);
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      std::optional<std::string> fallback = std::nullopt);
   bool has(const std::string& key) const;
