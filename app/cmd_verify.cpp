@@ -34,16 +34,20 @@ Runner add_verify(CLI::App& app) {
   auto names = std::make_shared<std::vector<std::string>>();
   auto json = std::make_shared<bool>(false);
   auto jobs = std::make_shared<int>(default_jobs());
+  auto full = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("verify", "cross-checks against theory and reference data (PASS/FAIL)");
   std::string known;
   for (const auto& c : verify::all_checks()) known += " " + c.name;
   cmd->add_option("names", *names, "checks to run (default all):" + known);
   cmd->add_flag("--json", *json, "print the results as JSON");
   cmd->add_option("--jobs", *jobs, "worker threads")->check(CLI::Range(1, 256));
-  return [names, json, jobs] {
+  auto* quick = cmd->add_flag("--quick", "coarse versions of the checks (the default; what CI runs)");
+  cmd->add_flag("--full", *full, "paper-resolution versions of the checks (slow)")->excludes(quick);
+  return [names, json, jobs, full] {
     verify::CheckContext ctx;
     ctx.data_dir = verify::default_data_dir();
     ctx.jobs = *jobs;
+    ctx.full = *full;
     const auto results = verify::run_checks(*names, ctx);
     bool ok = true;
     for (const auto& r : results) ok = ok && r.pass();

@@ -42,7 +42,8 @@ bool CheckResult::pass() const {
 }
 
 nlohmann::json CheckResult::to_json() const {
-  nlohmann::json j{{"name", name}, {"title", title}, {"summary", summary}, {"pass", pass()}, {"seconds", seconds}};
+  nlohmann::json j{{"name", name}, {"title", title}, {"summary", summary}, {"pass", pass()}, {"seconds", seconds},
+                   {"run_dir", run_dir}};
   j["measurements"] = nlohmann::json::array();
   for (const auto& m : items) {
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };

@@ -42,6 +42,7 @@ struct CheckResult {
   std::vector<Measurement> items;
   std::vector<std::string> notes;
   std::vector<FigureRef> figures;
+  std::string run_dir;  // where a check that runs a case keeps its outputs (empty: none)
   double seconds = 0;
   bool pass() const;
   nlohmann::json to_json() const;
@@ -51,6 +52,7 @@ struct CheckContext {
   std::filesystem::path report_dir;  // empty: no figures
   std::filesystem::path data_dir;
   int jobs = 1;
+  bool full = false;  // paper resolution (report --full, verify --full); default: the coarse CI version
   std::filesystem::path figure_dir() const { return report_dir / "figures"; }
 };
 
