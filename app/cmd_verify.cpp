@@ -41,9 +41,10 @@ Runner add_verify(CLI::App& app) {
   cmd->add_option("names", *names, "checks to run (default all):" + known);
   cmd->add_flag("--json", *json, "print the results as JSON");
   cmd->add_option("--jobs", *jobs, "worker threads")->check(CLI::Range(1, 256));
-  auto* quick = cmd->add_flag("--quick", "coarse versions of the checks (the default; what CI runs)");
+  auto quick_flag = std::make_shared<bool>(false);  // the default; accepted so scripts can say so
+  auto* quick = cmd->add_flag("--quick", *quick_flag, "coarse versions of the checks (the default; what CI runs)");
   cmd->add_flag("--full", *full, "paper-resolution versions of the checks (slow)")->excludes(quick);
-  return [names, json, jobs, full] {
+  return [names, json, jobs, full, quick_flag] {
     verify::CheckContext ctx;
     ctx.data_dir = verify::default_data_dir();
     ctx.jobs = *jobs;
