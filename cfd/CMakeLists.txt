@@ -2,6 +2,12 @@
 # staggered grid with its geometry (planar | axisymmetric) first.
 add_library(bouncekit_cfd
   src/cfd.cpp
-  src/grid.cpp)
+  src/grid.cpp
+  src/state.cpp
+  src/boundary.cpp
+  src/momentum.cpp
+  src/pressure.cpp
+  src/simple.cpp
+  src/steady.cpp)
 target_include_directories(bouncekit_cfd PUBLIC include)
 target_link_libraries(bouncekit_cfd PUBLIC bouncekit_core PRIVATE bouncekit_warnings Eigen3::Eigen)

@@ -1,0 +1,58 @@
+#pragma once
+// The momentum predictor (eqs 3.1-3.2): finite volume on the MAC grid,
+// Crank-Nicolson in time, convection by deferred-correction QUICK.
+//
+// Time: rho V (u^{n+1} - u^n)/dt = 1/2 [L^{n+1} u^{n+1} + L^n u^n] - grad p V + F V,
+// where L = -convection + diffusion. The explicit half L^n u^n is built once
+// per time step (explicit_part); the implicit half is linearised about the
+// latest SIMPLE iterate (volume fluxes from it), the pressure and the
+// rigidity force F are taken at the new level (they are Lagrange multipliers).
+//
+// Convection (the choice the issue asks to document): deferred-correction
+// QUICK. The implicit operator uses first-order upwind (an M-matrix:
+// diagonally dominant, so the line solver converges and the iterate stays
+// bounded), and the difference QUICK - upwind of the face values is added
+// explicitly from the latest iterate. At convergence of the outer loop the
+// scheme is QUICK (third-order face interpolation, second-order overall),
+// not upwind. QUICK here is the quadratic through the two upstream nodes and
+// the downstream one, evaluated at the actual face position, so it stays
+// exact for quadratics on stretched grids. Where the second upstream node does
+// not exist (the first face next to a boundary-normal row), the face value is
+// linear (central) instead. Walls enter as nodes located on the wall.
+//
+// Linear systems: alternating-direction line Gauss-Seidel (TDMA along x rows
+// then y columns), a few sweeps per outer iteration: SIMPLE needs only a
+// loose inner solve, and a sweep costs O(cells) without assembling a matrix.
+#include "bouncekit/cfd/boundary.hpp"
+#include "bouncekit/cfd/grid.hpp"
+#include "bouncekit/cfd/state.hpp"
+
+namespace bouncekit::cfd {
+
+struct MomentumSettings {
+  double alpha_u = 0.8;      // velocity under-relaxation in (0, 1]
+  int max_sweeps = 6;        // ADI line sweeps per outer iteration
+  double sweep_reduction = 1e-2;  // stop sweeping when the residual dropped by this factor
+};
+
+// The explicit half of Crank-Nicolson at time level n, plus rho V u^n / dt.
+struct MomentumExplicit {
+  XFaceField ru;
+  YFaceField rv;
+};
+MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt);
+
+// Diagonals of the (under-relaxed) momentum systems: what SIMPLE's velocity
+// correction d = A / a_P needs.
+struct MomentumResult {
+  XFaceField ap_u;
+  YFaceField ap_v;
+  int sweeps_u = 0, sweeps_v = 0;
+};
+
+// One predictor solve: overwrites s.u, s.v (interior faces) with u*, v* solving
+// the linearised CN momentum equations with the current pressure s.p.
+MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Material& m, const MomentumExplicit& ex,
+                                double dt, const MomentumSettings& set, FlowState& s);
+
+}  // namespace bouncekit::cfd

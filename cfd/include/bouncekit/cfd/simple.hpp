@@ -1,0 +1,61 @@
+#pragma once
+// One time step by SIMPLE outer iterations (paper §3):
+//   explicit half of CN at t^n;
+//   repeat: momentum predictor (u*, v*) -> pressure correction (p', u, v, p)
+//           [-> rigidity force F (eqs 3.3-3.4), next issue]
+//   until the predictor's mass residual and the change of velocity between
+//   outer iterations are both below their tolerances.
+// The continuity residual at the end of the step (after the last correction)
+// is reported: it is at the p' solver's round-off.
+#include <memory>
+#include <string>
+
+#include "bouncekit/cfd/boundary.hpp"
+#include "bouncekit/cfd/momentum.hpp"
+#include "bouncekit/cfd/pressure.hpp"
+
+namespace bouncekit::cfd {
+
+struct SimpleSettings {
+  MomentumSettings momentum;
+  double alpha_p = 0.8;       // pressure under-relaxation in (0, 1]
+  int max_outer = 50;         // outer iterations per step
+  double tol_mass = 1e-6;     // predictor continuity residual (dimensionless, see continuity_residual)
+  double tol_velocity = 1e-6; // max |u^{k+1} - u^k| / U_ref between outer iterations
+  std::string pressure_backend = "ldlt";
+  void validate() const;      // InputError on out-of-range values
+};
+
+struct StepReport {
+  int outer = 0;               // outer iterations used
+  bool converged = false;
+  double mass_residual = 0;    // of the last predictor
+  double velocity_change = 0;  // of the last outer iteration
+  double continuity = 0;       // after the last correction
+  double max_du = 0;           // max |u^{n+1} - u^n| over the step
+  double seconds_momentum = 0, seconds_pressure = 0;
+};
+
+class SimpleSolver {
+ public:
+  // u_ref: the velocity scale of the residuals (the lid speed, the inflow...).
+  SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings set, double u_ref);
+  const Grid& grid() const { return grid_; }
+  const Boundary& boundary() const { return bc_; }
+  const Material& material() const { return mat_; }
+  // Advances s by dt. NumericalError (naming the step and time) on NaN or divergence.
+  StepReport step(FlowState& s, double dt);
+  double seconds_factor() const { return seconds_factor_; }
+
+ private:
+  Grid grid_;
+  Boundary bc_;
+  Material mat_;
+  SimpleSettings set_;
+  double u_ref_;
+  PoissonCoefficients pc_;
+  std::unique_ptr<PressureSolver> solver_;
+  double seconds_factor_ = 0;
+};
+
+}  // namespace bouncekit::cfd

@@ -1,0 +1,38 @@
+#pragma once
+// The steady driver: time-marches with SIMPLE steps until the flow stops
+// changing, max |u^{n+1} - u^n| / dt < tol (in units of U_ref^2 / L_ref... the
+// caller chooses tol in the units of the case), with dt from a CFL number:
+//   dt = min(dt_max, cfl / max_cells(|u|/dx + |v|/dy)).
+#include <functional>
+
+#include "bouncekit/cfd/simple.hpp"
+
+namespace bouncekit::cfd {
+
+struct SteadySettings {
+  double cfl = 1.0;
+  double dt_max = 1.0;        // also the first step's dt when the field is at rest
+  double tol = 1e-5;          // on max |du| / dt
+  long max_steps = 100000;
+  double max_time = 1e9;
+  void validate() const;
+};
+
+struct SteadyReport {
+  bool converged = false;
+  long steps = 0;
+  long outer_total = 0;
+  double t = 0;
+  double rate = 0;            // last max |du| / dt
+  double continuity = 0;      // continuity residual after the last step
+  double max_continuity = 0;  // largest end-of-step continuity residual over the run
+  double seconds = 0, seconds_momentum = 0, seconds_pressure = 0, seconds_factor = 0;
+  long unconverged_steps = 0; // steps that hit max_outer
+};
+
+double cfl_time_step(const Grid& g, const FlowState& s, double cfl, double dt_max);
+
+SteadyReport march_to_steady(SimpleSolver& solver, FlowState& s, const SteadySettings& set,
+                             const std::function<void(const StepReport&, const FlowState&)>& on_step = {});
+
+}  // namespace bouncekit::cfd

@@ -1,0 +1,304 @@
+#include "bouncekit/cfd/momentum.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace bouncekit::cfd {
+namespace {
+
+// Quadratic (Lagrange) through (x0,f0), (x1,f1), (x2,f2), evaluated at x.
+inline double quad(double x0, double f0, double x1, double f1, double x2, double f2, double x) {
+  return f0 * (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2)) + f1 * (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2)) +
+         f2 * (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+}
+inline double lin(double x1, double f1, double x2, double f2, double x) {
+  return f1 + (f2 - f1) * (x - x1) / (x2 - x1);
+}
+
+// QUICK minus upwind on the face between nodes k and k+1 of a line of
+// `n` nodes, for a signed flux F along the line (F >= 0: from k to k+1).
+template <class Pos, class Val>
+inline double quick_minus_upwind(const Pos& pos, const Val& val, int n, int k, double xf, double F) {
+  if (F >= 0) {
+    if (k - 1 < 0) return lin(pos(k), val(k), pos(k + 1), val(k + 1), xf) - val(k);
+    return quad(pos(k - 1), val(k - 1), pos(k), val(k), pos(k + 1), val(k + 1), xf) - val(k);
+  }
+  if (k + 2 >= n) return lin(pos(k), val(k), pos(k + 1), val(k + 1), xf) - val(k + 1);
+  return quad(pos(k + 2), val(k + 2), pos(k + 1), val(k + 1), pos(k), val(k), xf) - val(k + 1);
+}
+
+// One face of a momentum control volume, seen from its node P.
+struct Face {
+  double F = 0;      // outward volume flux
+  double D = 0;      // diffusive conductance mu A / delta
+  double nb = 0;     // neighbour value
+  bool fixed = false;  // neighbour is a boundary value (goes to the source)
+  double dq = 0;     // QUICK - upwind face value
+};
+
+// The four faces (W, E, S, N) of every interior momentum node, from the
+// velocity field (fluxes, neighbour values) of one iterate.
+struct Faces4 {
+  Face f[4];
+};
+
+// u-node (i, j), 1 <= i <= nx-1.
+Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u, const YFaceField& v, int i, int j) {
+  const Axis &X = g.x(), &Y = g.y();
+  const int nx = g.nx(), ny = g.ny();
+  const double uS = bc[Side::south].tangential, uN = bc[Side::north].tangential;
+  Faces4 r;
+  const double Ax = g.xface_area(j);
+  // Along x: nodes u(k, j) at X.face[k], k = 0..nx; face k at X.centre[k].
+  auto px = [&](int k) { return X.face[k]; };
+  auto vx = [&](int k) { return u(k, j); };
+  {
+    const double Fw = 0.5 * (u(i - 1, j) + u(i, j)) * Ax;
+    Face& w = r.f[0];
+    w.F = -Fw;
+    w.D = mu * Ax / X.width(i - 1);
+    w.nb = u(i - 1, j);
+    w.fixed = (i - 1 == 0);
+    w.dq = quick_minus_upwind(px, vx, nx + 1, i - 1, X.centre[i - 1], Fw);
+    const double Fe = 0.5 * (u(i, j) + u(i + 1, j)) * Ax;
+    Face& e = r.f[1];
+    e.F = Fe;
+    e.D = mu * Ax / X.width(i);
+    e.nb = u(i + 1, j);
+    e.fixed = (i + 1 == nx);
+    e.dq = quick_minus_upwind(px, vx, nx + 1, i, X.centre[i], Fe);
+  }
+  // Along y: extended nodes m = 0 (south wall), 1..ny (centres), ny+1 (north wall).
+  auto py = [&](int m) { return m == 0 ? Y.lo() : m == ny + 1 ? Y.hi() : Y.centre[m - 1]; };
+  auto vy = [&](int m) { return m == 0 ? uS : m == ny + 1 ? uN : u(i, m - 1); };
+  const double hw = 0.5 * X.width(i - 1), he = 0.5 * X.width(i), gap = hw + he;
+  {
+    const double Fs = (v(i - 1, j) * hw + v(i, j) * he) * g.metric_face(j);
+    Face& s = r.f[2];
+    s.F = -Fs;
+    s.D = mu * gap * g.metric_face(j) / Y.centre_gap(j);
+    s.nb = vy(j);
+    s.fixed = (j == 0);
+    s.dq = quick_minus_upwind(py, vy, ny + 2, j, Y.face[j], Fs);
+    const double Fn = (v(i - 1, j + 1) * hw + v(i, j + 1) * he) * g.metric_face(j + 1);
+    Face& n = r.f[3];
+    n.F = Fn;
+    n.D = mu * gap * g.metric_face(j + 1) / Y.centre_gap(j + 1);
+    n.nb = vy(j + 2);
+    n.fixed = (j + 1 == ny);
+    n.dq = quick_minus_upwind(py, vy, ny + 2, j + 1, Y.face[j + 1], Fn);
+  }
+  return r;
+}
+
+// v-node (i, j), 1 <= j <= ny-1.
+Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u, const YFaceField& v, int i, int j) {
+  const Axis &X = g.x(), &Y = g.y();
+  const int nx = g.nx(), ny = g.ny();
+  const double vW = bc[Side::west].tangential, vE = bc[Side::east].tangential;
+  Faces4 r;
+  // Along x: extended nodes m = 0 (west wall), 1..nx (centres), nx+1 (east wall).
+  auto px = [&](int m) { return m == 0 ? X.lo() : m == nx + 1 ? X.hi() : X.centre[m - 1]; };
+  auto vx = [&](int m) { return m == 0 ? vW : m == nx + 1 ? vE : v(m - 1, j); };
+  const double hs = 0.5 * Y.width(j - 1), hn = 0.5 * Y.width(j), gap = hs + hn;
+  const double Ay = gap * g.metric_face(j);  // face of the v-cell normal to axis 1
+  {
+    const double Fw = (u(i, j - 1) * hs * g.metric_centre(j - 1) + u(i, j) * hn * g.metric_centre(j));
+    Face& w = r.f[0];
+    w.F = -Fw;
+    w.D = mu * Ay / X.centre_gap(i);
+    w.nb = vx(i);
+    w.fixed = (i == 0);
+    w.dq = quick_minus_upwind(px, vx, nx + 2, i, X.face[i], Fw);
+    const double Fe = (u(i + 1, j - 1) * hs * g.metric_centre(j - 1) + u(i + 1, j) * hn * g.metric_centre(j));
+    Face& e = r.f[1];
+    e.F = Fe;
+    e.D = mu * Ay / X.centre_gap(i + 1);
+    e.nb = vx(i + 2);
+    e.fixed = (i + 1 == nx);
+    e.dq = quick_minus_upwind(px, vx, nx + 2, i + 1, X.face[i + 1], Fe);
+  }
+  // Along y: nodes v(i, k) at Y.face[k], k = 0..ny; face k at Y.centre[k].
+  auto py = [&](int k) { return Y.face[k]; };
+  auto vy = [&](int k) { return v(i, k); };
+  {
+    const double As = X.width(i) * g.metric_centre(j - 1);
+    const double Fs = 0.5 * (v(i, j - 1) + v(i, j)) * As;
+    Face& s = r.f[2];
+    s.F = -Fs;
+    s.D = mu * As / Y.width(j - 1);
+    s.nb = v(i, j - 1);
+    s.fixed = (j - 1 == 0);
+    s.dq = quick_minus_upwind(py, vy, ny + 1, j - 1, Y.centre[j - 1], Fs);
+    const double An = X.width(i) * g.metric_centre(j);
+    const double Fn = 0.5 * (v(i, j) + v(i, j + 1)) * An;
+    Face& n = r.f[3];
+    n.F = Fn;
+    n.D = mu * An / Y.width(j);
+    n.nb = v(i, j + 1);
+    n.fixed = (j + 1 == ny);
+    n.dq = quick_minus_upwind(py, vy, ny + 1, j, Y.centre[j], Fn);
+  }
+  return r;
+}
+
+// L u at a node: -rho sum F_out u_face(QUICK) + sum D (u_nb - u_P).
+inline double apply_L(const Faces4& f, double uP, double rho) {
+  double L = 0;
+  for (const Face& x : f.f) {
+    const double up = x.F >= 0 ? uP : x.nb;
+    L += -rho * x.F * (up + x.dq) + x.D * (x.nb - uP);
+  }
+  return L;
+}
+
+// A 5-point system on an (ni, nj) field, i fastest; fixed nodes are identity rows.
+struct System {
+  int ni = 0, nj = 0;
+  std::vector<double> aP, aW, aE, aS, aN, b;
+  System(int ni_, int nj_)
+      : ni(ni_), nj(nj_), aP(std::size_t(ni) * nj, 1.0), aW(aP.size(), 0.0), aE(aP.size(), 0.0),
+        aS(aP.size(), 0.0), aN(aP.size(), 0.0), b(aP.size(), 0.0) {}
+};
+
+double residual_l2(const System& s, const std::vector<double>& x) {
+  double r2 = 0;
+  for (int j = 0; j < s.nj; ++j)
+    for (int i = 0; i < s.ni; ++i) {
+      const std::size_t k = std::size_t(j) * s.ni + i;
+      double r = s.b[k] - s.aP[k] * x[k];
+      if (i > 0) r += s.aW[k] * x[k - 1];
+      if (i + 1 < s.ni) r += s.aE[k] * x[k + 1];
+      if (j > 0) r += s.aS[k] * x[k - s.ni];
+      if (j + 1 < s.nj) r += s.aN[k] * x[k + s.ni];
+      r2 += r * r;
+    }
+  return std::sqrt(r2);
+}
+
+// Alternating-direction line Gauss-Seidel with the Thomas algorithm.
+int adi(const System& s, std::vector<double>& x, int max_sweeps, double reduction) {
+  const int ni = s.ni, nj = s.nj;
+  std::vector<double> c(std::size_t(std::max(ni, nj))), d(c.size());
+  const double r0 = residual_l2(s, x);
+  if (r0 == 0) return 0;
+  int sweep = 0;
+  for (; sweep < max_sweeps;) {
+    ++sweep;
+    for (int j = 0; j < nj; ++j) {  // rows along i
+      for (int i = 0; i < ni; ++i) {
+        const std::size_t k = std::size_t(j) * ni + i;
+        double rhs = s.b[k];
+        if (j > 0) rhs += s.aS[k] * x[k - ni];
+        if (j + 1 < nj) rhs += s.aN[k] * x[k + ni];
+        const double a = i > 0 ? s.aW[k] : 0.0;
+        const double den = s.aP[k] - (i > 0 ? a * c[i - 1] : 0.0);
+        c[i] = (i + 1 < ni ? s.aE[k] : 0.0) / den;
+        d[i] = (rhs + (i > 0 ? a * d[i - 1] : 0.0)) / den;
+      }
+      for (int i = ni - 1; i >= 0; --i) {
+        const std::size_t k = std::size_t(j) * ni + i;
+        x[k] = d[i] + (i + 1 < ni ? c[i] * x[k + 1] : 0.0);
+      }
+    }
+    for (int i = 0; i < ni; ++i) {  // columns along j
+      for (int j = 0; j < nj; ++j) {
+        const std::size_t k = std::size_t(j) * ni + i;
+        double rhs = s.b[k];
+        if (i > 0) rhs += s.aW[k] * x[k - 1];
+        if (i + 1 < ni) rhs += s.aE[k] * x[k + 1];
+        const double a = j > 0 ? s.aS[k] : 0.0;
+        const double den = s.aP[k] - (j > 0 ? a * c[j - 1] : 0.0);
+        c[j] = (j + 1 < nj ? s.aN[k] : 0.0) / den;
+        d[j] = (rhs + (j > 0 ? a * d[j - 1] : 0.0)) / den;
+      }
+      for (int j = nj - 1; j >= 0; --j) {
+        const std::size_t k = std::size_t(j) * ni + i;
+        x[k] = d[j] + (j + 1 < nj ? c[j] * x[k + ni] : 0.0);
+      }
+    }
+    if (residual_l2(s, x) <= reduction * r0) break;
+  }
+  return sweep;
+}
+
+// Fills row k of the system from the faces of an interior node.
+inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, double vol, double dt, double ex,
+                     double dp_area, double force, double alpha, double x_cur) {
+  double aP = rho * vol / dt;
+  double b = ex + dp_area + force * vol;
+  double* anb[4] = {&sys.aW[k], &sys.aE[k], &sys.aS[k], &sys.aN[k]};
+  for (int q = 0; q < 4; ++q) {
+    const Face& x = f.f[q];
+    aP += 0.5 * (x.D + rho * std::max(x.F, 0.0));
+    const double a = 0.5 * (x.D + rho * std::max(-x.F, 0.0));
+    b -= 0.5 * rho * x.F * x.dq;  // deferred correction: QUICK - upwind, from the latest iterate
+    if (x.fixed) {
+      b += a * x.nb;
+      *anb[q] = 0.0;
+    } else {
+      *anb[q] = a;
+    }
+  }
+  const double aPr = aP / alpha;
+  sys.aP[k] = aPr;
+  sys.b[k] = b + (aPr - aP) * x_cur;
+}
+
+}  // namespace
+
+MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt) {
+  MomentumExplicit ex{XFaceField(g), YFaceField(g)};
+  const int nx = g.nx(), ny = g.ny();
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const double rho = m.rho_u(i, j);
+      const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
+      ex.ru(i, j) = rho * g.u_volume(i, j) / dt * s.u(i, j) + 0.5 * apply_L(f, s.u(i, j), rho);
+    }
+  for (int j = 1; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double rho = m.rho_v(i, j);
+      const Faces4 f = v_faces(g, bc, m.mu, s.u, s.v, i, j);
+      ex.rv(i, j) = rho * g.v_volume(i, j) / dt * s.v(i, j) + 0.5 * apply_L(f, s.v(i, j), rho);
+    }
+  return ex;
+}
+
+MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Material& m, const MomentumExplicit& ex,
+                                double dt, const MomentumSettings& set, FlowState& s) {
+  const int nx = g.nx(), ny = g.ny();
+  MomentumResult res{XFaceField(g), YFaceField(g), 0, 0};
+  // Both systems are linearised about the same iterate (u, v): assemble both, then solve.
+  System su(nx + 1, ny), sv(nx, ny + 1);
+  for (int j = 0; j < ny; ++j) {
+    su.b[std::size_t(j) * (nx + 1)] = s.u(0, j);
+    su.b[std::size_t(j) * (nx + 1) + nx] = s.u(nx, j);
+    for (int i = 1; i < nx; ++i) {
+      const std::size_t k = std::size_t(j) * (nx + 1) + i;
+      const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
+      fill_row(su, k, f, m.rho_u(i, j), g.u_volume(i, j), dt, ex.ru(i, j),
+               (s.p(i - 1, j) - s.p(i, j)) * g.xface_area(j), s.fx(i, j), set.alpha_u, s.u(i, j));
+      res.ap_u(i, j) = su.aP[k];
+    }
+  }
+  for (int i = 0; i < nx; ++i) {
+    sv.b[std::size_t(i)] = s.v(i, 0);
+    sv.b[std::size_t(ny) * nx + i] = s.v(i, ny);
+  }
+  for (int j = 1; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t k = std::size_t(j) * nx + i;
+      const Faces4 f = v_faces(g, bc, m.mu, s.u, s.v, i, j);
+      const double area = g.yface_area(i, j);  // the v-cell's pressure face, normal to axis 2
+      fill_row(sv, k, f, m.rho_v(i, j), g.v_volume(i, j), dt, ex.rv(i, j), (s.p(i, j - 1) - s.p(i, j)) * area,
+               s.fy(i, j), set.alpha_u, s.v(i, j));
+      res.ap_v(i, j) = sv.aP[k];
+    }
+  res.sweeps_u = adi(su, s.u.data(), set.max_sweeps, set.sweep_reduction);
+  res.sweeps_v = adi(sv, s.v.data(), set.max_sweeps, set.sweep_reduction);
+  return res;
+}
+
+}  // namespace bouncekit::cfd

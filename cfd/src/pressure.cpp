@@ -1,0 +1,124 @@
+#include "bouncekit/cfd/pressure.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "bouncekit/error.hpp"
+
+namespace bouncekit::cfd {
+
+PoissonCoefficients poisson_coefficients(const Grid& g, const Boundary& bc, double rho) {
+  (void)bc;  // walls only: boundary faces carry no correction (outflow would make them Dirichlet)
+  PoissonCoefficients c{XFaceField(g), YFaceField(g)};
+  const int nx = g.nx(), ny = g.ny();
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) c.cx(i, j) = g.xface_area(j) / (rho * g.x().centre_gap(i));
+  for (int j = 1; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) c.cy(i, j) = g.yface_area(i, j) / (rho * g.y().centre_gap(j));
+  return c;
+}
+
+namespace {
+
+class LdltSolver final : public PressureSolver {
+ public:
+  std::string name() const override { return "Eigen SimplicialLDLT"; }
+  void factor(const Grid& g, const PoissonCoefficients& c) override {
+    nx_ = g.nx();
+    ny_ = g.ny();
+    const int n = nx_ * ny_;
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(std::size_t(5) * n);
+    auto id = [&](int i, int j) { return j * nx_ + i; };
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const int k = id(i, j);
+        if (k == 0) {  // pinned: p'(0,0) = 0
+          t.emplace_back(k, k, 1.0);
+          continue;
+        }
+        double diag = 0;
+        auto link = [&](double cf, int i2, int j2) {
+          diag += cf;
+          const int k2 = id(i2, j2);
+          if (cf != 0 && k2 != 0) t.emplace_back(k, k2, -cf);
+        };
+        link(c.cx(i, j), i - 1, j);
+        link(c.cx(i + 1, j), i + 1, j);
+        link(c.cy(i, j), i, j - 1);
+        link(c.cy(i, j + 1), i, j + 1);
+        if (!(diag > 0)) throw NumericalError("pressure: cell (" + std::to_string(i) + "," + std::to_string(j) +
+                                              ") has no open face: singular p' equation");
+        t.emplace_back(k, k, diag);
+      }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    ldlt_.compute(A);
+    if (ldlt_.info() != Eigen::Success) throw NumericalError("pressure: SimplicialLDLT factorisation failed");
+    factored_ = true;
+    rhs_.resize(n);
+  }
+  void solve(const CellField& rhs, CellField& x) override {
+    if (!factored_) throw NumericalError("pressure: solve before factor");
+    for (int k = 0; k < nx_ * ny_; ++k) rhs_[k] = rhs.data()[std::size_t(k)];
+    rhs_[0] = 0.0;
+    const Eigen::VectorXd sol = ldlt_.solve(rhs_);
+    if (ldlt_.info() != Eigen::Success) throw NumericalError("pressure: SimplicialLDLT solve failed");
+    for (int k = 0; k < nx_ * ny_; ++k) x.data()[std::size_t(k)] = sol[k];
+  }
+
+ private:
+  int nx_ = 0, ny_ = 0;
+  bool factored_ = false;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  Eigen::VectorXd rhs_;
+};
+
+}  // namespace
+
+std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& backend) {
+  if (backend == "ldlt") return std::make_unique<LdltSolver>();
+  throw InputError("pressure: unknown backend '" + backend + "' (known: ldlt)");
+}
+
+CellField mass_imbalance(const Grid& g, const XFaceField& u, const YFaceField& v) {
+  CellField m(g);
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 0; i < g.nx(); ++i)
+      m(i, j) = (u(i + 1, j) - u(i, j)) * g.xface_area(j) + v(i, j + 1) * g.yface_area(i, j + 1) -
+                v(i, j) * g.yface_area(i, j);
+  return m;
+}
+
+double continuity_residual(const Grid& g, const XFaceField& u, const YFaceField& v, double u_ref) {
+  const CellField m = mass_imbalance(g, u, v);
+  double r = 0;
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 0; i < g.nx(); ++i) {
+      const double area = 2 * g.xface_area(j) + g.yface_area(i, j) + g.yface_area(i, j + 1);
+      r = std::max(r, std::abs(m(i, j)) / (u_ref * area));
+    }
+  return r;
+}
+
+PressureCorrection correct_pressure(const Grid& g, const PoissonCoefficients& c, PressureSolver& solver, double tau,
+                                    double alpha_p, double u_ref, FlowState& s) {
+  PressureCorrection out;
+  out.mass_residual = continuity_residual(g, s.u, s.v, u_ref);
+  CellField rhs = mass_imbalance(g, s.u, s.v);
+  for (double& x : rhs.data()) x = -x / tau;
+  CellField pc(g);
+  solver.solve(rhs, pc);
+  const int nx = g.nx(), ny = g.ny();
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) s.u(i, j) += tau * c.cx(i, j) * (pc(i - 1, j) - pc(i, j)) / g.xface_area(j);
+  for (int j = 1; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) s.v(i, j) += tau * c.cy(i, j) * (pc(i, j - 1) - pc(i, j)) / g.yface_area(i, j);
+  for (std::size_t k = 0; k < pc.data().size(); ++k) s.p.data()[k] += alpha_p * pc.data()[k];
+  return out;
+}
+
+}  // namespace bouncekit::cfd

@@ -1,0 +1,96 @@
+#include "bouncekit/cfd/simple.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "bouncekit/error.hpp"
+#include "bouncekit/format.hpp"
+
+namespace bouncekit::cfd {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+template <class F>
+double max_abs_diff(const F& a, const F& b) {
+  double d = 0;
+  for (std::size_t k = 0; k < a.data().size(); ++k) d = std::max(d, std::abs(a.data()[k] - b.data()[k]));
+  return d;
+}
+}  // namespace
+
+void SimpleSettings::validate() const {
+  if (!(momentum.alpha_u > 0 && momentum.alpha_u <= 1)) throw InputError("simple: alpha_u must be in (0, 1]");
+  if (!(alpha_p > 0 && alpha_p <= 1)) throw InputError("simple: alpha_p must be in (0, 1]");
+  if (max_outer < 1 || momentum.max_sweeps < 1) throw InputError("simple: max_outer and max_sweeps must be >= 1");
+  if (!(tol_mass > 0) || !(tol_velocity > 0)) throw InputError("simple: tolerances must be > 0");
+  if (!(momentum.sweep_reduction > 0 && momentum.sweep_reduction < 1))
+    throw InputError("simple: sweep_reduction must be in (0, 1)");
+}
+
+SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings set, double u_ref)
+    : grid_(std::move(grid)), bc_(bc), mat_(std::move(mat)), set_(set), u_ref_(u_ref) {
+  set_.validate();
+  bc_.validate(grid_);
+  if (!(u_ref_ > 0)) throw InputError("simple: the reference velocity must be > 0");
+  if (mat_.rho_u.ni() != grid_.nx() + 1 || mat_.rho_v.nj() != grid_.ny() + 1)
+    throw InputError("simple: the material fields do not match the grid");
+  const auto t0 = Clock::now();
+  pc_ = poisson_coefficients(grid_, bc_, mat_.rho_f);
+  solver_ = make_pressure_solver(set_.pressure_backend);
+  solver_->factor(grid_, pc_);  // constant coefficients (rho_f): once per run
+  seconds_factor_ = since(t0);
+}
+
+StepReport SimpleSolver::step(FlowState& s, double dt) {
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t) + ": bad dt " + fmt_g(dt));
+  StepReport rep;
+  apply_boundary_velocity(grid_, bc_, s.u, s.v);
+  const XFaceField u0 = s.u;
+  const YFaceField v0 = s.v;
+  auto t0 = Clock::now();
+  const MomentumExplicit ex = explicit_part(grid_, bc_, mat_, s, dt);
+  rep.seconds_momentum += since(t0);
+  for (int k = 1; k <= set_.max_outer; ++k) {
+    const XFaceField uk = s.u;
+    const YFaceField vk = s.v;
+    t0 = Clock::now();
+    const MomentumResult mr = predict_velocity(grid_, bc_, mat_, ex, dt, set_.momentum, s);
+    // SIMPLE's d = A/a_P in the mean: tau = <rho V / a_P> over the momentum equations.
+    double tau = 0;
+    long n = 0;
+    for (int j = 0; j < grid_.ny(); ++j)
+      for (int i = 1; i < grid_.nx(); ++i, ++n) tau += mat_.rho_u(i, j) * grid_.u_volume(i, j) / mr.ap_u(i, j);
+    for (int j = 1; j < grid_.ny(); ++j)
+      for (int i = 0; i < grid_.nx(); ++i, ++n) tau += mat_.rho_v(i, j) * grid_.v_volume(i, j) / mr.ap_v(i, j);
+    tau = n > 0 ? tau / double(n) : dt;
+    rep.seconds_momentum += since(t0);
+    t0 = Clock::now();
+    const PressureCorrection pc = correct_pressure(grid_, pc_, *solver_, tau, set_.alpha_p, u_ref_, s);
+    rep.seconds_pressure += since(t0);
+    rep.outer = k;
+    rep.mass_residual = pc.mass_residual;
+    rep.velocity_change = std::max(max_abs_diff(s.u, uk), max_abs_diff(s.v, vk)) / u_ref_;
+    if (!std::isfinite(rep.velocity_change) || rep.velocity_change > 1e6)
+      throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t + dt) +
+                           ": the velocity diverged (outer iteration " + std::to_string(k) +
+                           ", change " + fmt_g(rep.velocity_change) + " U_ref)");
+    if (rep.mass_residual < set_.tol_mass && rep.velocity_change < set_.tol_velocity) {
+      rep.converged = true;
+      break;
+    }
+  }
+  rep.continuity = continuity_residual(grid_, s.u, s.v, u_ref_);
+  rep.max_du = std::max(max_abs_diff(s.u, u0), max_abs_diff(s.v, v0));
+  for (double x : s.p.data())
+    if (!std::isfinite(x))
+      throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t + dt) +
+                           ": NaN in the pressure");
+  s.t += dt;
+  ++s.step;
+  return rep;
+}
+
+}  // namespace bouncekit::cfd
