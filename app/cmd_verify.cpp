@@ -34,14 +34,17 @@ Runner add_verify(CLI::App& app) {
   auto names = std::make_shared<std::vector<std::string>>();
   auto json = std::make_shared<bool>(false);
   auto jobs = std::make_shared<int>(default_jobs());
+  auto full = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("verify", "cross-checks against theory and reference data (PASS/FAIL)");
   std::string known;
   for (const auto& c : verify::all_checks()) known += " " + c.name;
   cmd->add_option("names", *names, "checks to run (default all):" + known);
   cmd->add_flag("--json", *json, "print the results as JSON");
+  cmd->add_flag("--full", *full, "issue resolution (e.g. the 128^2 cavity) instead of the quick CI grids");
   cmd->add_option("--jobs", *jobs, "worker threads")->check(CLI::Range(1, 256));
-  return [names, json, jobs] {
+  return [names, json, jobs, full] {
     verify::CheckContext ctx;
+    ctx.full = *full;
     ctx.data_dir = verify::default_data_dir();
     ctx.jobs = *jobs;
     const auto results = verify::run_checks(*names, ctx);

@@ -8,6 +8,7 @@ add_library(bouncekit_cfd
   src/momentum.cpp
   src/pressure.cpp
   src/simple.cpp
-  src/steady.cpp)
+  src/steady.cpp
+  src/probe.cpp)
 target_include_directories(bouncekit_cfd PUBLIC include)
 target_link_libraries(bouncekit_cfd PUBLIC bouncekit_core PRIVATE bouncekit_warnings Eigen3::Eigen)

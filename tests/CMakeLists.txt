@@ -48,6 +48,7 @@ bouncekit_test(unit.added_mass_exact SOURCE unit/test_added_mass_exact.cpp LABEL
 bouncekit_test(unit.history SOURCE unit/test_history.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.ehd SOURCE unit/test_ehd.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.inverse SOURCE unit/test_inverse.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
+bouncekit_test(unit.cfd_cavity SOURCE unit/test_cfd_cavity.cpp LABELS unit LIBS bouncekit_verify bouncekit_cfd bouncekit_core TIMEOUT 120)
 
 # --- regression: whole-model behaviour ---------------------------------------
 bouncekit_test(regression.physics SOURCE regression/test_physics.cpp LABELS regression
@@ -75,7 +76,8 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
-              infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy)
+              infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
+              cfd-cavity-re1000)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()

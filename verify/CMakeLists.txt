@@ -10,6 +10,8 @@ add_library(bouncekit_verify
   src/check_history.cpp
   src/check_infer_roughness.cpp
   src/check_ehd.cpp
+  src/cavity.cpp
+  src/check_cfd_cavity.cpp
   src/figures.cpp
   src/report.cpp)
 target_include_directories(bouncekit_verify PUBLIC include)

@@ -83,6 +83,8 @@ const std::vector<Check>& all_checks() {
       {"ehd-threshold", "EHD collision: critical St for rebound (Davis et al. 1986) and e(St) -> 1", check_ehd_threshold},
       {"ehd-convergence", "EHD collision: e independent of grid, tolerance and outer radius to 1%", check_ehd_convergence},
       {"ehd-energy", "EHD collision: kinetic energy in = out + dissipated + elastic", check_ehd_energy},
+      {"cfd-cavity-re100", "Lid-driven cavity Re 100 against Ghia et al. 1982 (CFD core)", check_cfd_cavity_re100},
+      {"cfd-cavity-re1000", "Lid-driven cavity Re 1000 against Ghia et al. 1982 (CFD core)", check_cfd_cavity_re1000},
   };
   return checks;
 }

@@ -140,6 +140,7 @@ bool write_report(const ReportOptions& o) {
   ctx.report_dir = o.out;
   ctx.data_dir = default_data_dir();
   ctx.jobs = o.jobs;
+  ctx.full = o.full;
   const std::vector<CheckResult> results = run_checks({}, ctx);
 
   std::vector<Section> secs;

@@ -51,6 +51,7 @@ struct CheckContext {
   std::filesystem::path report_dir;  // empty: no figures
   std::filesystem::path data_dir;
   int jobs = 1;
+  bool full = false;  // --full: paper/issue resolution instead of the quick CI grids
   std::filesystem::path figure_dir() const { return report_dir / "figures"; }
 };
 
@@ -85,5 +86,7 @@ CheckResult check_ehd_rigid_limit(const CheckContext&);
 CheckResult check_ehd_threshold(const CheckContext&);
 CheckResult check_ehd_convergence(const CheckContext&);
 CheckResult check_ehd_energy(const CheckContext&);
+CheckResult check_cfd_cavity_re100(const CheckContext&);
+CheckResult check_cfd_cavity_re1000(const CheckContext&);
 
 }  // namespace bouncekit::verify

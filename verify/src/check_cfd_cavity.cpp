@@ -1,0 +1,81 @@
+// Checks `cfd-cavity-re100` and `cfd-cavity-re1000`: the lid-driven cavity
+// of Ghia, Ghia & Shin (1982) with the cfd/ core (MAC finite volume, CN,
+// deferred-correction QUICK, SIMPLE), time-marched to steady state on a
+// uniform grid: 64^2 in the default quick mode, 128^2 (the issue's grid)
+// with --full. u is sampled on the vertical centreline and v on the
+// horizontal one at Ghia's points (bilinear, walls included).
+//
+// Tolerances (issue 3): max |computed - Ghia| <= 0.01 at Re 100, <= 0.02 at
+// Re 1000. Ghia's own 129^2 solution differs from spectral references by
+// about 3e-3 at Re 100, so this is a comparison with a reference of that
+// accuracy, not a convergence test (the observed order is measured in
+// tests/unit/test_cfd_cavity.cpp against a Richardson-extrapolated value).
+// The continuity residual after the last step is reported; the p' solve is
+// a direct LDLT, so it sits at round-off (< 1e-12 is required).
+#include <cstdio>
+
+#include "bouncekit/gnuplot.hpp"
+#include "bouncekit/verify/cavity.hpp"
+#include "bouncekit/verify/check.hpp"
+
+namespace bouncekit::verify {
+namespace {
+
+CheckResult cavity_check(const CheckContext& ctx, double re, double tol) {
+  const int n = ctx.full ? 128 : 64;
+  const CavityResult r = run_cavity(n, re, ctx.data_dir);
+  CheckResult res;
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "Lid-driven cavity Re %g, uniform %d^2 MAC grid, CN + deferred-correction QUICK, SIMPLE; steady at "
+                "t = %.4g after %ld steps (%ld outer iterations), %.3g s wall (momentum %.3g s, p' %.3g s, "
+                "factor %.3g s): %.3g us per cell per outer iteration.",
+                re, n, r.steady.t, r.steady.steps, r.steady.outer_total, r.steady.seconds, r.steady.seconds_momentum,
+                r.steady.seconds_pressure, r.steady.seconds_factor,
+                1e6 * r.steady.seconds / double(r.steady.outer_total) / double(r.cells));
+  res.summary = buf;
+  const char* why = re < 500 ? "issue 3: max centreline deviation <= 0.01 at Re 100"
+                             : "issue 3: max centreline deviation <= 0.02 at Re 1000";
+  res.items.push_back({"max |u - u_Ghia| on x = 0.5", r.dev_u, 0.0, tol, Compare::abs, why});
+  res.items.push_back({"max |v - v_Ghia| on y = 0.5", r.dev_v, 0.0, tol, Compare::abs, why});
+  res.items.push_back({"continuity residual after the last step", r.steady.continuity, 1e-12, 0.0, Compare::below,
+                       "direct p' solve: round-off (max |net outflow| / (U face area))"});
+  res.items.push_back({"largest end-of-step continuity residual", r.steady.max_continuity, NAN, NAN, Compare::report,
+                       "over all steps"});
+  res.items.push_back({"steps with SIMPLE not converged to 1e-6", double(r.steady.unconverged_steps), NAN, NAN,
+                       Compare::report, "of " + std::to_string(r.steady.steps)});
+  if (!ctx.report_dir.empty()) {
+    std::string dat = "# bouncekit cfd cavity: u(0.5, y) and v(x, 0.5) against Ghia et al. 1982\n"
+                      "# block 0: y, u, u_Ghia; block 1: x, v, v_Ghia\n";
+    for (std::size_t k = 0; k < r.y.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.6g,%.8g,%.8g\n", r.y[k], r.u[k], r.u_ghia[k]);
+      dat += buf;
+    }
+    dat += "\n\n";
+    for (std::size_t k = 0; k < r.x.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.6g,%.8g,%.8g\n", r.x[k], r.v[k], r.v_ghia[k]);
+      dat += buf;
+    }
+    Figure f;
+    std::snprintf(buf, sizeof buf, "Lid-driven cavity Re %g, %d^2: centreline velocities", re, n);
+    f.title = buf;
+    f.xlabel = "y (u) or x (v)";
+    f.ylabel = "velocity";
+    f.key = "bottom right";
+    const std::string file = "cavity_re" + std::to_string(int(re)) + ".dat";
+    f.series.push_back({file, "1:2", "u(0.5, y), bouncekit", "lines lw 2", "index 0"});
+    f.series.push_back({file, "1:3", "u, Ghia 1982", "points pt 6 ps 1.2", "index 0"});
+    f.series.push_back({file, "1:2", "v(x, 0.5), bouncekit", "lines lw 2", "index 1"});
+    f.series.push_back({file, "1:3", "v, Ghia 1982", "points pt 4 ps 1.2", "index 1"});
+    res.figures.push_back(draw_figure(ctx, file, dat, "cavity_re" + std::to_string(int(re)) + ".png", f,
+                                      "Centreline velocities against Ghia et al. 1982, Tables I-II."));
+  }
+  return res;
+}
+
+}  // namespace
+
+CheckResult check_cfd_cavity_re100(const CheckContext& ctx) { return cavity_check(ctx, 100, 0.01); }
+CheckResult check_cfd_cavity_re1000(const CheckContext& ctx) { return cavity_check(ctx, 1000, 0.02); }
+
+}  // namespace bouncekit::verify
