@@ -58,14 +58,18 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
     const YFaceField vk = s.v;
     t0 = Clock::now();
     const MomentumResult mr = predict_velocity(grid_, bc_, mat_, ex, dt, set_.momentum, s);
-    // SIMPLE's d = A/a_P in the mean: tau = <rho V / a_P> over the momentum equations.
+    // SIMPLE's d = A/a_P, one scalar for the field: tau = max rho V / a_P. The
+    // p' iteration's error operator has eigenvalues in [tau_min/tau, 1] times
+    // alpha_p, so the largest tau never over-corrects (the mean diverged on a
+    // 1.2-stretched grid where tau varies with the cell size).
     double tau = 0;
-    long n = 0;
     for (int j = 0; j < grid_.ny(); ++j)
-      for (int i = 1; i < grid_.nx(); ++i, ++n) tau += mat_.rho_u(i, j) * grid_.u_volume(i, j) / mr.ap_u(i, j);
+      for (int i = 1; i < grid_.nx(); ++i)
+        tau = std::max(tau, mat_.rho_u(i, j) * grid_.u_volume(i, j) / mr.ap_u(i, j));
     for (int j = 1; j < grid_.ny(); ++j)
-      for (int i = 0; i < grid_.nx(); ++i, ++n) tau += mat_.rho_v(i, j) * grid_.v_volume(i, j) / mr.ap_v(i, j);
-    tau = n > 0 ? tau / double(n) : dt;
+      for (int i = 0; i < grid_.nx(); ++i)
+        tau = std::max(tau, mat_.rho_v(i, j) * grid_.v_volume(i, j) / mr.ap_v(i, j));
+    if (!(tau > 0)) tau = dt;
     rep.seconds_momentum += since(t0);
     t0 = Clock::now();
     const PressureCorrection pc = correct_pressure(grid_, pc_, *solver_, tau, set_.alpha_p, u_ref_, s);

@@ -3,8 +3,8 @@
 // solver behind a small interface, and the velocity/pressure update.
 //
 // The velocity correction is u' = -(tau/rho_f) (grad p') with one scalar
-// tau for the whole field (the mean of rho V / a_P over the momentum
-// equations, SIMPLE's d = A/a_P in the mean). The p' matrix is then
+// tau for the whole field (the largest rho V / a_P over the momentum
+// equations: SIMPLE's d = A/a_P bounded from above, so p' never over-corrects). The p' matrix is then
 // tau * M0, where M0 has the geometric coefficients A/(rho_f delta) only: it
 // is factored once per run and each solve is scaled by 1/tau. The corrected
 // velocity is divergence-free to the solver's round-off whatever tau is, and
