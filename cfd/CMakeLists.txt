@@ -5,6 +5,14 @@ add_library(bouncekit_cfd
   src/grid.cpp
   src/vtk.cpp
   src/volume_fraction.cpp
-  src/case_grid.cpp)
+  src/case_grid.cpp
+
+  src/state.cpp
+  src/boundary.cpp
+  src/momentum.cpp
+  src/pressure.cpp
+  src/simple.cpp
+  src/steady.cpp
+  src/probe.cpp)
 target_include_directories(bouncekit_cfd PUBLIC include)
 target_link_libraries(bouncekit_cfd PUBLIC bouncekit_core PRIVATE bouncekit_warnings Eigen3::Eigen)

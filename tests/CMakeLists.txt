@@ -53,6 +53,7 @@ bouncekit_test(unit.cfd_vtk SOURCE unit/test_cfd_vtk.cpp LABELS unit LIBS bounce
 bouncekit_test(unit.cfd_case_grid SOURCE unit/test_cfd_case_grid.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.volume_fraction SOURCE unit/test_volume_fraction.cpp LABELS unit
                LIBS bouncekit_cfd bouncekit_core GSL::gsl)
+bouncekit_test(unit.cfd_cavity SOURCE unit/test_cfd_cavity.cpp LABELS unit LIBS bouncekit_verify bouncekit_cfd bouncekit_core TIMEOUT 120)
 
 # --- regression: whole-model behaviour ---------------------------------------
 bouncekit_test(regression.physics SOURCE regression/test_physics.cpp LABELS regression
@@ -80,7 +81,8 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
-              infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy)
+              infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
+              cfd-cavity-re1000)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()

@@ -87,5 +87,7 @@ CheckResult check_ehd_rigid_limit(const CheckContext&);
 CheckResult check_ehd_threshold(const CheckContext&);
 CheckResult check_ehd_convergence(const CheckContext&);
 CheckResult check_ehd_energy(const CheckContext&);
+CheckResult check_cfd_cavity_re100(const CheckContext&);
+CheckResult check_cfd_cavity_re1000(const CheckContext&);
 
 }  // namespace bouncekit::verify
