@@ -19,7 +19,7 @@
 namespace bouncekit::verify {
 using namespace bouncekit::reduced;
 
-CheckResult check_added_mass(const CheckContext& ctx) {
+CheckResult check_added_mass(const CheckContext&) {
   CheckResult res;
   res.summary = "Eq 5.4 (the default in the reduced model) against the leading image term of Milne-Thomson, "
                 "over 0 <= h/a <= 10.";
@@ -31,16 +31,11 @@ CheckResult check_added_mass(const CheckContext& ctx) {
                        "1/2 (1 + 3/8) exactly, to round-off"});
 
   double worst = 0, where = 0, worst_far = 0, where_far = 0;
-  std::string dat = "# bouncekit: added-mass coefficient of a sphere moving normal to a wall\n"
-                    "# columns: h/a, fit (eq 5.4), Milne-Thomson, constant\n";
   for (int i = 0; i <= 1000; ++i) {
     const double h = 10.0 * i / 1000.0;
     const double d = std::abs(fit.value(h) - mt.value(h));
     if (d > worst) worst = d, where = h;
     if (h >= 2.0 && d / mt.value(h) > worst_far) worst_far = d / mt.value(h), where_far = h;
-    char line[96];
-    std::snprintf(line, sizeof line, "%.6g,%.10g,%.10g,0.5\n", h, fit.value(h), mt.value(h));
-    dat += line;
   }
   char note[160];
   std::snprintf(note, sizeof note, "largest at h/a = %.3g: the fit lies %.1f%% below Milne-Thomson there", where,
@@ -54,18 +49,7 @@ CheckResult check_added_mass(const CheckContext& ctx) {
   res.items.push_back({"|fit - 1/2| at h/a = 10", std::abs(fit.value(10.0) - 0.5), 0.0, 1e-3, Compare::abs,
                        "unbounded limit: the (a/(a+h))^3 correction is < 1e-3 at h = 10a"});
 
-  if (!ctx.report_dir.empty()) {
-    Figure f;
-    f.title = "Added mass of a sphere moving normal to a wall (cf. paper Fig. 22)";
-    f.xlabel = "h/a";
-    f.ylabel = "C_M";
-    f.key = "top right";
-    f.series = {{"added_mass.dat", "1:2", "fit, eq 5.4", "lines lw 3", ""},
-                {"added_mass.dat", "1:3", "Milne-Thomson 1/2 {1 + 3/8 (a/(a+h))^3}", "lines lw 2 dt 2", ""},
-                {"added_mass.dat", "1:4", "unbounded fluid, 1/2", "lines lw 1 dt 3", ""}};
-    res.figures.push_back(draw_figure(ctx, "added_mass.dat", dat, "added_mass.png", f,
-                                      "C_M(h): the fit of eq 5.4 against the leading image term."));
-  }
+  // The figure (Fig. 22) is drawn by added-mass-exact, with the exact curve beside these two.
   return res;
 }
 
