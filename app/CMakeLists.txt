@@ -5,7 +5,8 @@ add_library(bouncekit_app
   cmd_sweep.cpp
   cmd_verify.cpp
   cmd_inverse.cpp
-  cmd_ehd.cpp)
+  cmd_ehd.cpp
+  cmd_cfd.cpp)
 target_include_directories(bouncekit_app PUBLIC .)
 target_link_libraries(bouncekit_app
   PUBLIC bouncekit_verify bouncekit_reduced bouncekit_cfd bouncekit_core CLI11::CLI11

@@ -10,16 +10,6 @@
 
 namespace bouncekit::app {
 
-Runner add_cfd(CLI::App& app) {
-  auto* cmd = app.add_subcommand("cfd", "particle-resolved DLM/SIMPLE simulation (not yet implemented)");
-  auto file = std::make_shared<std::string>();
-  cmd->add_option("case", *file, "case file (TOML)");
-  return [] {
-    std::cerr << "bouncekit cfd: " << cfd::status() << "\n";
-    return 1;
-  };
-}
-
 int run(int argc, char** argv) {
   gsl::init();
   std::string command_line;

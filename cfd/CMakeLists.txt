@@ -13,6 +13,8 @@ add_library(bouncekit_cfd
   src/pressure.cpp
   src/simple.cpp
   src/steady.cpp
-  src/probe.cpp)
+  src/probe.cpp
+  src/case.cpp
+  src/run.cpp)
 target_include_directories(bouncekit_cfd PUBLIC include)
 target_link_libraries(bouncekit_cfd PUBLIC bouncekit_core PRIVATE bouncekit_warnings Eigen3::Eigen)

@@ -60,6 +60,14 @@ const toml::node* TomlReader::lookup(const std::string& key) const {
   return table_.get(key);
 }
 
+bool TomlReader::boolean(const std::string& key, bool fallback) {
+  const toml::node* n = lookup(key);
+  if (!n) return fallback;
+  auto b = n->value_exact<bool>();
+  if (!b) throw InputError(where(key) + ": expected true or false");
+  return *b;
+}
+
 bool TomlReader::has(const std::string& key) const { return table_.contains(key); }
 
 std::string TomlReader::where(const std::string& key) const {

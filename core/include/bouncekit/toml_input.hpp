@@ -33,6 +33,7 @@ class TomlReader {
   std::vector<TomlReader> tables(const std::string& key);
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      std::optional<std::string> fallback = std::nullopt);
+  bool boolean(const std::string& key, bool fallback);  // true/false, or the default when missing
   bool has(const std::string& key) const;
 
   // Throws InputError naming the first key that was never read.

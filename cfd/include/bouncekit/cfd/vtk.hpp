@@ -35,6 +35,8 @@ class VtkSeries {
   VtkSeries(std::filesystem::path dir, std::string stem);
   std::filesystem::path write(const Grid& g, const FlowFields& f, double time, const std::string& code_version);
   const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
+  // On --resume: the frames written before the checkpoint (the next one is numbered after them).
+  void restore(std::vector<std::pair<double, std::string>> frames) { frames_ = std::move(frames); }
 
  private:
   std::filesystem::path dir_;

@@ -1,0 +1,58 @@
+#pragma once
+// A CFD case file (TOML), validated on load: unknown keys, ranges and the
+// units are checked, and every error names file:line:column and the key.
+//
+//   units = "nondimensional"        # "CGS" | "SI" | "nondimensional" (recorded; values are in these units)
+//   [grid] ...                      # see case_grid.hpp
+//   [fluid]   density = 1.0, viscosity = 0.01
+//   [boundary.west] kind = "wall", tangential = 0.0 [, normal = 0.0]   # also east, south, north
+//                   kinds: wall | inflow | outflow | periodic | symmetry_axis (only wall runs today)
+//   [time]    dt = 0.01  or  cfl = 0.5 (+ dt_max = 1.0)
+//             t_end = 2.0  or  steady = true, tol = 1e-5 (+ t_end as a time limit)
+//             max_steps = 100000 (optional)
+//   [simple]  alpha_u, alpha_p, max_outer, max_sweeps, sweep_reduction, tol_mass, tol_velocity, u_ref (all optional)
+//   [output]  timeseries = 1, vtk = 0, checkpoint = 0   (intervals in steps; 0 = never)
+//   [gravity] x = 0.0, y = -981.0   (optional; axis names as the grid's: x, y or z, r)
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bouncekit/cfd/boundary.hpp"
+#include "bouncekit/cfd/grid.hpp"
+#include "bouncekit/cfd/simple.hpp"
+
+namespace bouncekit::cfd {
+
+struct CfdCase {
+  std::filesystem::path file;
+  std::string units;
+  Grid grid;
+  double density = 1, viscosity = 0.01;
+  Boundary boundary;
+  // [time]
+  std::optional<double> dt;  // fixed step, or (when empty) from the CFL number
+  double cfl = 0.5, dt_max = 1.0;
+  bool steady = false;
+  double tol = 1e-5;                            // steady: on max |du| / dt
+  double t_end = 0;                             // transient: the end time; steady: a time limit (0: none)
+  long max_steps = 1000000;
+  SimpleSettings simple;
+  double u_ref = 1.0;                           // velocity scale of the residuals
+  // [output], intervals in steps, 0 = never
+  long every_timeseries = 1, every_vtk = 0, every_checkpoint = 0;
+  double gravity1 = 0, gravity2 = 0;
+  // Parsed values as (key, value) text, in a fixed order: recorded in every
+  // output; the physics hash covers all but the end of the run (t_end,
+  // max_steps), so a run may be extended with --resume.
+  std::vector<std::pair<std::string, std::string>> parameters;
+  std::string physics_hash;  // FNV-1a 64 of the parameters, hex
+
+  explicit CfdCase(Grid g) : grid(std::move(g)) {}
+};
+
+CfdCase load_case(const std::filesystem::path& file);
+
+}  // namespace bouncekit::cfd

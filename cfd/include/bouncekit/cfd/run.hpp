@@ -1,0 +1,58 @@
+#pragma once
+// `bouncekit cfd CASE.toml --out DIR [--resume]`: runs a case file and writes,
+// each atomically and each recording the code version and the case parameters,
+//   DIR/timeseries.csv   one row per `output.timeseries` steps: t, dt, outer
+//                        iterations, mass residual, continuity residual after
+//                        the step, max |du|/dt (particle columns pk_* append later);
+//   DIR/summary.json     the key results, timings per phase, cost per cell per outer iteration;
+//   DIR/fields.pvd + DIR/fields_NNNNNN.vtr   u, v, p, vorticity every `output.vtk` steps;
+//   DIR/timeseries_*.png (+ .gp)  plots of the time series, if gnuplot is installed;
+//   DIR/checkpoint.bkc   every `output.checkpoint` steps and at the end.
+// --resume continues from DIR/checkpoint.bkc (refused if the case's physics
+// hash differs); since the solver is deterministic the result is bit-identical
+// to an uninterrupted run. A numerical failure throws NumericalError naming
+// the step, the time and the cause; the last checkpoint is left as it was.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bouncekit/cfd/case.hpp"
+
+namespace bouncekit::cfd {
+
+// Rows of numbers under named columns; columns can be added later (the
+// particle columns), earlier rows are then padded with NaN ("nan" in the file).
+class TimeSeries {
+ public:
+  explicit TimeSeries(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+  void add_columns(const std::vector<std::string>& names);
+  void add_row(const std::vector<double>& values);  // one value per column
+  const std::vector<std::string>& columns() const { return columns_; }
+  std::size_t rows() const { return data_.size() / columns_.size(); }
+  const std::vector<double>& data() const { return data_; }  // row-major
+  void restore(std::vector<double> data);                     // from a checkpoint
+  // CSV: '#' comment lines, the header row, the rows (%.17g).
+  void write(const std::filesystem::path& file, const std::vector<std::string>& comments) const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<double> data_;
+};
+
+struct RunOptions {
+  std::filesystem::path out;
+  bool resume = false;
+  bool quiet = false;  // no progress output (tests)
+};
+
+struct RunResult {
+  long steps = 0;
+  double t = 0;
+  bool converged = false;  // steady runs: the rate fell below tol
+  double max_continuity = 0;
+  std::string summary_file;
+};
+
+RunResult run_case(const CfdCase& c, const RunOptions& opt);
+
+}  // namespace bouncekit::cfd

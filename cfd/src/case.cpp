@@ -1,0 +1,178 @@
+#include "bouncekit/cfd/case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "bouncekit/cfd/case_grid.hpp"
+#include "bouncekit/error.hpp"
+#include "bouncekit/toml_input.hpp"
+
+namespace bouncekit::cfd {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string exact(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::string fnv1a_hex(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+BcKind kind_of(const std::string& k) {
+  if (k == "wall") return BcKind::wall;
+  if (k == "inflow") return BcKind::inflow;
+  if (k == "outflow") return BcKind::outflow;
+  if (k == "periodic") return BcKind::periodic;
+  return BcKind::symmetry_axis;
+}
+
+}  // namespace
+
+CfdCase load_case(const std::filesystem::path& file) {
+  const toml::table doc = load_toml_file(file);
+  TomlReader root(doc, file);
+  const std::string units = root.choice("units", {"CGS", "SI", "nondimensional"});
+  CfdCase c(read_grid(root.table("grid")));
+  c.file = file;
+  c.units = units;
+  auto& P = c.parameters;
+  P.emplace_back("units", units);
+  P.emplace_back("grid.geometry", to_string(c.grid.geometry()));
+  P.emplace_back("grid.cells", std::to_string(c.grid.nx()) + "x" + std::to_string(c.grid.ny()));
+  // The grid enters the hash through its faces.
+  {
+    std::string faces;
+    for (double f : c.grid.x().face) faces += exact(f) + ",";
+    faces += ";";
+    for (double f : c.grid.y().face) faces += exact(f) + ",";
+    P.emplace_back("grid.faces_hash", fnv1a_hex(faces));
+    P.emplace_back(std::string("grid.") + c.grid.name1(), exact(c.grid.x().lo()) + ".." + exact(c.grid.x().hi()));
+    P.emplace_back(std::string("grid.") + c.grid.name2(), exact(c.grid.y().lo()) + ".." + exact(c.grid.y().hi()));
+  }
+
+  TomlReader fluid = root.table("fluid");
+  c.density = fluid.real("density", 1e-30, 1e30);
+  c.viscosity = fluid.real("viscosity", 1e-30, 1e30);
+  fluid.reject_unknown_keys();
+  P.emplace_back("fluid.density", exact(c.density));
+  P.emplace_back("fluid.viscosity", exact(c.viscosity));
+
+  TomlReader bnd = root.table("boundary");
+  const char* sides[] = {"west", "east", "south", "north"};
+  double u_bc = 0;
+  for (int k = 0; k < 4; ++k) {
+    TomlReader s = bnd.table(sides[k]);
+    SideBc& b = c.boundary.side[std::size_t(k)];
+    const std::string kind = s.choice("kind", {"wall", "inflow", "outflow", "periodic", "symmetry_axis"});
+    b.kind = kind_of(kind);
+    b.tangential = s.real("tangential", -1e30, 1e30, 0.0);
+    b.normal = s.real("normal", -1e30, 1e30, 0.0);
+    s.reject_unknown_keys();
+    if (b.kind == BcKind::wall && b.normal != 0.0)
+      throw InputError(s.where("normal") + ": a wall does not move normally (give 0 or leave it out)");
+    u_bc = std::max({u_bc, std::abs(b.tangential), std::abs(b.normal)});
+    const std::string pre = std::string("boundary.") + sides[k];
+    P.emplace_back(pre + ".kind", kind);
+    P.emplace_back(pre + ".tangential", exact(b.tangential));
+    P.emplace_back(pre + ".normal", exact(b.normal));
+  }
+  bnd.reject_unknown_keys();
+  try {
+    c.boundary.validate(c.grid);
+  } catch (const InputError& e) {
+    throw InputError(bnd.where("") + ": " + e.what());
+  }
+
+  TomlReader time = root.table("time");
+  if (time.has("dt") == time.has("cfl"))
+    throw InputError(time.where(time.has("dt") ? "dt" : "cfl") + ": give exactly one of 'dt' or 'cfl'");
+  if (time.has("dt")) {
+    c.dt = time.real("dt", 1e-300, 1e30);
+    P.emplace_back("time.dt", exact(*c.dt));
+  } else {
+    c.cfl = time.real("cfl", 1e-6, 100.0);
+    c.dt_max = time.real("dt_max", 1e-300, 1e30, 1.0);
+    P.emplace_back("time.cfl", exact(c.cfl));
+    P.emplace_back("time.dt_max", exact(c.dt_max));
+  }
+  c.steady = time.boolean("steady", false);
+  if (c.steady) {
+    c.tol = time.real("tol", 1e-300, 1e30);
+    c.t_end = time.real("t_end", 0.0, kInf, 0.0);
+    P.emplace_back("time.steady", "true");
+    P.emplace_back("time.tol", exact(c.tol));
+  } else {
+    if (time.has("tol")) throw InputError(time.where("tol") + ": 'tol' needs steady = true");
+    c.t_end = time.real("t_end", 1e-300, kInf);
+    P.emplace_back("time.steady", "false");
+  }
+  c.max_steps = long(time.integer("max_steps", 1, 1'000'000'000, 1'000'000));
+  time.reject_unknown_keys();
+
+  if (auto s = root.optional_table("simple")) {
+    SimpleSettings& ss = c.simple;
+    ss.momentum.alpha_u = s->real("alpha_u", 1e-3, 1.0, ss.momentum.alpha_u);
+    ss.alpha_p = s->real("alpha_p", 1e-3, 1.0, ss.alpha_p);
+    ss.max_outer = int(s->integer("max_outer", 1, 10000, ss.max_outer));
+    ss.momentum.max_sweeps = int(s->integer("max_sweeps", 1, 1000, ss.momentum.max_sweeps));
+    ss.momentum.sweep_reduction = s->real("sweep_reduction", 1e-12, 1.0, ss.momentum.sweep_reduction);
+    ss.tol_mass = s->real("tol_mass", 1e-300, 1.0, ss.tol_mass);
+    ss.tol_velocity = s->real("tol_velocity", 1e-300, 1.0, ss.tol_velocity);
+    c.u_ref = s->real("u_ref", 1e-300, 1e30, u_bc > 0 ? u_bc : 1.0);
+    s->reject_unknown_keys();
+  } else {
+    c.u_ref = u_bc > 0 ? u_bc : 1.0;
+  }
+  c.simple.validate();
+  P.emplace_back("simple.alpha_u", exact(c.simple.momentum.alpha_u));
+  P.emplace_back("simple.alpha_p", exact(c.simple.alpha_p));
+  P.emplace_back("simple.max_outer", std::to_string(c.simple.max_outer));
+  P.emplace_back("simple.max_sweeps", std::to_string(c.simple.momentum.max_sweeps));
+  P.emplace_back("simple.sweep_reduction", exact(c.simple.momentum.sweep_reduction));
+  P.emplace_back("simple.tol_mass", exact(c.simple.tol_mass));
+  P.emplace_back("simple.tol_velocity", exact(c.simple.tol_velocity));
+  P.emplace_back("simple.u_ref", exact(c.u_ref));
+
+  if (auto o = root.optional_table("output")) {
+    c.every_timeseries = long(o->integer("timeseries", 1, 1'000'000'000, 1));
+    c.every_vtk = long(o->integer("vtk", 0, 1'000'000'000, 0));
+    c.every_checkpoint = long(o->integer("checkpoint", 0, 1'000'000'000, 0));
+    o->reject_unknown_keys();
+  }
+  P.emplace_back("output.timeseries", std::to_string(c.every_timeseries));
+  P.emplace_back("output.vtk", std::to_string(c.every_vtk));
+  P.emplace_back("output.checkpoint", std::to_string(c.every_checkpoint));
+
+  if (auto g = root.optional_table("gravity")) {
+    c.gravity1 = g->real(c.grid.name1(), -1e30, 1e30, 0.0);
+    c.gravity2 = g->real(c.grid.name2(), -1e30, 1e30, 0.0);
+    g->reject_unknown_keys();
+  }
+  P.emplace_back(std::string("gravity.") + c.grid.name1(), exact(c.gravity1));
+  P.emplace_back(std::string("gravity.") + c.grid.name2(), exact(c.gravity2));
+  root.reject_unknown_keys();
+
+  std::string canon;
+  for (const auto& [k, v] : P) canon += k + "=" + v + "\n";
+  c.physics_hash = fnv1a_hex(canon);
+  // Not hashed: where the run ends (so that a run can be extended by --resume).
+  P.emplace_back("time.t_end", exact(c.t_end));
+  P.emplace_back("time.max_steps", std::to_string(c.max_steps));
+  return c;
+}
+
+}  // namespace bouncekit::cfd

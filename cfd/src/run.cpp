@@ -1,0 +1,349 @@
+#include "bouncekit/cfd/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/cfd/steady.hpp"
+#include "bouncekit/cfd/vtk.hpp"
+#include "bouncekit/checkpoint.hpp"
+#include "bouncekit/error.hpp"
+#include "bouncekit/format.hpp"
+#include "bouncekit/gnuplot.hpp"
+#include "bouncekit/progress.hpp"
+#include "bouncekit/version.hpp"
+
+namespace bouncekit::cfd {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+void TimeSeries::add_columns(const std::vector<std::string>& names) {
+  const std::size_t old = columns_.size(), n = rows();
+  std::vector<double> d;
+  d.reserve(n * (old + names.size()));
+  for (std::size_t r = 0; r < n; ++r) {
+    d.insert(d.end(), data_.begin() + long(r * old), data_.begin() + long((r + 1) * old));
+    d.insert(d.end(), names.size(), std::numeric_limits<double>::quiet_NaN());
+  }
+  data_ = std::move(d);
+  columns_.insert(columns_.end(), names.begin(), names.end());
+}
+
+void TimeSeries::add_row(const std::vector<double>& values) {
+  if (values.size() != columns_.size()) throw std::logic_error("TimeSeries: row of the wrong length");
+  data_.insert(data_.end(), values.begin(), values.end());
+}
+
+void TimeSeries::restore(std::vector<double> data) {
+  if (data.size() % columns_.size() != 0) throw InputError("checkpoint: time series of the wrong shape");
+  data_ = std::move(data);
+}
+
+void TimeSeries::write(const fs::path& file, const std::vector<std::string>& comments) const {
+  AtomicFile f(file);
+  auto& o = f.stream();
+  for (const auto& c : comments) o << "# " << c << "\n";
+  for (std::size_t k = 0; k < columns_.size(); ++k) o << (k ? "," : "") << columns_[k];
+  o << "\n";
+  char b[40];
+  const std::size_t nc = columns_.size();
+  for (std::size_t r = 0; r < rows(); ++r) {
+    for (std::size_t k = 0; k < nc; ++k) {
+      std::snprintf(b, sizeof b, "%.17g", data_[r * nc + k]);
+      o << (k ? "," : "") << b;
+    }
+    o << "\n";
+  }
+  f.commit();
+}
+
+namespace {
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Accumulated over the whole run (kept in the checkpoint, so a resumed run's summary covers it all).
+struct Totals {
+  long outer = 0, unconverged = 0;
+  double max_continuity = 0, continuity = 0, rate = 0, last_dt = 0;
+  double s_momentum = 0, s_pressure = 0, s_io = 0, s_step = 0;
+  bool converged = false;
+};
+
+void plot(const fs::path& dir, const std::string& units) {
+  const std::string tu = units == "nondimensional" ? "" : (units == "SI" ? " [s]" : " [s] (CGS)");
+  Figure r;
+  r.png = dir / "timeseries_residuals.png";
+  r.title = "CFD run: residuals per time step";
+  r.xlabel = "t" + tu;
+  r.ylabel = "residual";
+  r.logy = true;
+  r.key = "top right";
+  r.preamble = {"set datafile separator ','"};
+  r.series = {{"timeseries.csv", "1:4", "mass residual (last predictor)", "lines lw 2", "every ::1"},
+              {"timeseries.csv", "1:5", "continuity after the step", "lines lw 2", "every ::1"},
+              {"timeseries.csv", "1:6", "max |du|/dt", "lines lw 2", "every ::1"}};
+  Figure s;
+  s.png = dir / "timeseries_steps.png";
+  s.title = "CFD run: time step and SIMPLE outer iterations";
+  s.xlabel = "t" + tu;
+  s.ylabel = "dt" + tu;
+  s.ylabel2 = "outer iterations";
+  s.multiplot_two_rows = true;
+  s.size = "900,800";
+  s.key = "top right";
+  s.preamble = {"set datafile separator ','"};
+  s.series = {{"timeseries.csv", "1:2", "dt", "lines lw 2", "every ::1"},
+              {"timeseries.csv", "1:3", "outer iterations", "lines lw 2", "every ::1"}};
+  s.panel_of = {0, 1};
+  for (const Figure* f : {&r, &s}) {
+    const PlotResult p = make_figure(*f);
+    if (!p.made) std::cerr << "bouncekit cfd: note: no plot " << f->png.filename().string() << ": " << p.message << "\n";
+  }
+}
+
+}  // namespace
+
+RunResult run_case(const CfdCase& c, const RunOptions& opt) {
+  const auto t_run = Clock::now();
+  ensure_directory(opt.out);
+  const fs::path ckpt_file = opt.out / "checkpoint.bkc";
+  const Grid& g = c.grid;
+  Material mat(g, c.density, c.viscosity);
+  SimpleSolver solver(g, c.boundary, mat, c.simple, c.u_ref);
+  FlowState s(g);
+  // Gravity as a uniform body force rho g (on the faces where each momentum equation lives).
+  for (double& f : s.fx.data()) f = c.density * c.gravity1;
+  for (double& f : s.fy.data()) f = c.density * c.gravity2;
+
+  TimeSeries ts({"t", "dt", "outer", "mass_residual", "continuity", "max_du_dt"});
+  VtkSeries vtk(opt.out, "fields");
+  Totals tot;
+  long resumed_from = -1;
+  if (opt.resume) {
+    if (!fs::exists(ckpt_file)) throw InputError(ckpt_file.string() + ": no checkpoint to resume from");
+    const Checkpoint k = Checkpoint::load(ckpt_file);
+    if (k.text("case_hash") != c.physics_hash)
+      throw InputError(ckpt_file.string() + ": written for another case (physics hash " + k.text("case_hash") +
+                       ", this case file " + c.physics_hash + "); only t_end and max_steps may change on --resume");
+    const auto& u = k.array("u");
+    const auto& v = k.array("v");
+    const auto& p = k.array("p");
+    if (u.size() != s.u.data().size() || v.size() != s.v.data().size() || p.size() != s.p.data().size())
+      throw InputError(ckpt_file.string() + ": field sizes do not match the grid");
+    s.u.data() = u;
+    s.v.data() = v;
+    s.p.data() = p;
+    s.t = k.real("t");
+    s.step = long(k.integer("step"));
+    tot.last_dt = k.real("dt");
+    tot.outer = long(k.integer("outer_total"));
+    tot.unconverged = long(k.integer("unconverged_steps"));
+    tot.max_continuity = k.real("max_continuity");
+    tot.continuity = k.real("continuity");
+    tot.rate = k.real("rate");
+    tot.converged = k.integer("converged") != 0;
+    tot.s_momentum = k.real("seconds_momentum");
+    tot.s_pressure = k.real("seconds_pressure");
+    tot.s_io = k.real("seconds_io");
+    tot.s_step = k.real("seconds_step");
+    ts.restore(k.array("timeseries"));
+    const auto& ft = k.array("vtk_times");
+    std::vector<std::pair<double, std::string>> frames;
+    std::istringstream names(k.text("vtk_files"));
+    std::string name;
+    for (double t : ft) {
+      std::getline(names, name);
+      frames.emplace_back(t, name);
+    }
+    vtk.restore(std::move(frames));
+    resumed_from = s.step;
+  }
+
+  std::vector<std::string> comments{std::string("bouncekit ") + version_string() + ": bouncekit cfd " + c.file.string(),
+                                    "case physics hash " + c.physics_hash + ", units " + c.units};
+  {
+    std::string line = "parameters:";
+    for (const auto& [k, v] : c.parameters) line += " " + k + "=" + v;
+    comments.push_back(line);
+  }
+  comments.push_back("columns: t, dt, SIMPLE outer iterations, mass residual of the last predictor, continuity "
+                     "residual after the step (both relative to u_ref), max |u^{n+1}-u^n|/dt");
+
+  const double h = std::min(g.x().min_width(), g.y().min_width());
+  double u_bc = 0;
+  for (const auto& b : c.boundary.side) u_bc = std::max({u_bc, std::abs(b.tangential), std::abs(b.normal)});
+  const double dt_nominal = c.dt ? *c.dt : c.dt_max;
+  long last_ckpt = resumed_from;
+
+  auto save_checkpoint = [&] {
+    const auto t0 = Clock::now();
+    Checkpoint k;
+    k.set("case_hash", c.physics_hash);
+    k.set("code_version", std::string(version_string()));
+    k.set("u", s.u.data());
+    k.set("v", s.v.data());
+    k.set("p", s.p.data());
+    k.set("t", s.t);
+    k.set("step", std::int64_t(s.step));
+    k.set("dt", tot.last_dt);
+    k.set("outer_total", std::int64_t(tot.outer));
+    k.set("unconverged_steps", std::int64_t(tot.unconverged));
+    k.set("max_continuity", tot.max_continuity);
+    k.set("continuity", tot.continuity);
+    k.set("rate", tot.rate);
+    k.set("converged", std::int64_t(tot.converged));
+    k.set("seconds_momentum", tot.s_momentum);
+    k.set("seconds_pressure", tot.s_pressure);
+    k.set("seconds_io", tot.s_io);
+    k.set("seconds_step", tot.s_step);
+    k.set("timeseries", ts.data());
+    std::vector<double> ft;
+    std::string names;
+    for (const auto& [t, n] : vtk.frames()) {
+      ft.push_back(t);
+      names += n + "\n";
+    }
+    k.set("vtk_times", ft);
+    k.set("vtk_files", names);
+    k.save(ckpt_file);
+    last_ckpt = s.step;
+    tot.s_io += since(t0);
+  };
+  auto write_frame = [&] {
+    const auto t0 = Clock::now();
+    FlowFields f;
+    f.u = &s.u;
+    f.v = &s.v;
+    f.p = &s.p;
+    vtk.write(g, f, s.t, version_string());
+    tot.s_io += since(t0);
+  };
+  auto write_series = [&] {
+    const auto t0 = Clock::now();
+    ts.write(opt.out / "timeseries.csv", comments);
+    tot.s_io += since(t0);
+  };
+  auto write_summary = [&](const std::string& status, const std::string& message) {
+    nlohmann::json j;
+    j["code_version"] = version_string();
+    nlohmann::json libs;
+    for (const auto& [n, v] : library_versions()) libs[n] = v;
+    j["libraries"] = libs;
+    j["case_file"] = c.file.string();
+    j["case_physics_hash"] = c.physics_hash;
+    nlohmann::json par;
+    for (const auto& [k, v] : c.parameters) par[k] = v;
+    j["parameters"] = par;
+    j["status"] = status;
+    if (!message.empty()) j["message"] = message;
+    j["steady"] = c.steady;
+    j["converged"] = tot.converged;
+    j["steps"] = s.step;
+    j["t"] = s.t;
+    j["last_dt"] = tot.last_dt;
+    j["final_rate_max_du_dt"] = tot.rate;
+    j["final_continuity"] = tot.continuity;
+    j["max_continuity"] = tot.max_continuity;
+    j["outer_iterations_total"] = tot.outer;
+    j["unconverged_steps"] = tot.unconverged;
+    j["cells"] = g.cells();
+    j["resumed_from_step"] = resumed_from;
+    j["last_checkpoint_step"] = last_ckpt;
+    j["timings_s"] = {{"momentum", tot.s_momentum},
+                      {"pressure", tot.s_pressure},
+                      {"pressure_factorisation", solver.seconds_factor()},
+                      {"steps_total", tot.s_step},
+                      {"io", tot.s_io},
+                      {"this_invocation_wall", since(t_run)}};
+    j["us_per_cell_per_outer_iteration"] =
+        tot.outer > 0 ? 1e6 * tot.s_step / (double(g.cells()) * double(tot.outer)) : 0.0;
+    j["vtk_frames"] = vtk.frames().size();
+    write_file_atomic(opt.out / "summary.json", j.dump(2) + "\n");
+  };
+
+  auto done = [&] {
+    if (tot.converged || s.step >= c.max_steps) return true;
+    if (!c.steady) return s.t >= c.t_end - 1e-9 * dt_nominal;
+    return c.t_end > 0 && s.t >= c.t_end;
+  };
+
+  std::unique_ptr<Progress> progress;
+  const bool by_steps = c.steady || c.dt;
+  const std::size_t total =
+      c.steady ? std::size_t(c.max_steps)
+               : (c.dt ? std::size_t(std::min<double>(double(c.max_steps), std::ceil(c.t_end / *c.dt - 1e-9))) : 1000);
+  if (!opt.quiet) progress = std::make_unique<Progress>("cfd " + c.file.filename().string(), total);
+
+  while (!done()) {
+    double dt = c.dt ? *c.dt : cfl_time_step(g, s, c.cfl, c.dt_max);
+    if (!c.dt && s.step == 0 && u_bc > 0) dt = std::min(dt, c.cfl * h / u_bc);
+    if (!c.steady && s.t + dt > c.t_end + 1e-9 * dt) dt = c.t_end - s.t;
+    StepReport sr;
+    const auto t0 = Clock::now();
+    try {
+      sr = solver.step(s, dt);
+      if (!std::isfinite(sr.max_du) || !std::isfinite(sr.continuity))
+        throw NumericalError("step " + std::to_string(s.step) + " at t = " + fmt_g(s.t) + ": NaN in the velocity");
+    } catch (const NumericalError& e) {
+      const std::string kept = last_ckpt >= 0 ? "the last checkpoint (step " + std::to_string(last_ckpt) + ", " +
+                                                    ckpt_file.string() + ") is kept"
+                                              : "no checkpoint was written";
+      const std::string msg = std::string(e.what()) + "; " + kept;
+      try {
+        write_series();
+        write_summary("failed", msg);
+      } catch (const std::exception&) {
+      }
+      if (progress) progress->finish();
+      throw NumericalError(msg);
+    }
+    tot.s_step += since(t0);
+    tot.s_momentum += sr.seconds_momentum;
+    tot.s_pressure += sr.seconds_pressure;
+    tot.outer += sr.outer;
+    if (!sr.converged) ++tot.unconverged;
+    tot.continuity = sr.continuity;
+    tot.max_continuity = std::max(tot.max_continuity, sr.continuity);
+    tot.rate = sr.max_du / dt;
+    tot.last_dt = dt;
+    if (c.steady && s.step > 1 && tot.rate < c.tol) tot.converged = true;
+    const bool last = done();
+    if (s.step % c.every_timeseries == 0 || last)
+      ts.add_row({s.t, dt, double(sr.outer), sr.mass_residual, sr.continuity, tot.rate});
+    if (c.every_vtk > 0 && s.step % c.every_vtk == 0) write_frame();
+    if (c.every_checkpoint > 0 && s.step % c.every_checkpoint == 0) {
+      write_series();
+      save_checkpoint();
+    }
+    if (progress) progress->update(by_steps ? std::size_t(s.step) : std::size_t(1000 * std::min(1.0, s.t / c.t_end)));
+  }
+  if (progress) progress->finish();
+  // The end: a checkpoint (so the run can be extended), then a last frame if the interval missed it.
+  if (c.every_checkpoint > 0 && last_ckpt != s.step) save_checkpoint();
+  if (c.every_vtk > 0 && (vtk.frames().empty() || s.step % c.every_vtk != 0)) write_frame();
+  write_series();
+  {
+    const auto t0 = Clock::now();
+    plot(opt.out, c.units);
+    tot.s_io += since(t0);
+  }
+  write_summary(c.steady && !tot.converged ? "not_converged" : "completed", "");
+
+  RunResult r;
+  r.steps = s.step;
+  r.t = s.t;
+  r.converged = tot.converged;
+  r.max_continuity = tot.max_continuity;
+  r.summary_file = (opt.out / "summary.json").string();
+  return r;
+}
+
+}  // namespace bouncekit::cfd
