@@ -50,6 +50,7 @@ bouncekit_test(unit.history SOURCE unit/test_history.cpp LABELS unit LIBS bounce
 bouncekit_test(unit.ehd SOURCE unit/test_ehd.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.inverse SOURCE unit/test_inverse.cpp LABELS unit LIBS bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.cfd_vtk SOURCE unit/test_cfd_vtk.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
+bouncekit_test(unit.cfd_case SOURCE unit/test_cfd_case.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_case_grid SOURCE unit/test_cfd_case_grid.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.volume_fraction SOURCE unit/test_volume_fraction.cpp LABELS unit
                LIBS bouncekit_cfd bouncekit_core GSL::gsl)
@@ -74,6 +75,12 @@ endforeach()
 # --- cli: the built executable ------------------------------------------------
 bouncekit_test(regression.cli SOURCE regression/test_cli.cpp LABELS "regression;cli"
                LIBS bouncekit_reduced bouncekit_core nlohmann_json::nlohmann_json)
+target_compile_definitions(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE BOUNCEKIT_EXE="$<TARGET_FILE:bouncekit>")
+add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
+
+# The cfd command: outputs, --resume equivalence, numerical failure (exit 3).
+bouncekit_test(regression.cfd_run SOURCE regression/test_cfd_run.cpp LABELS "regression;cli"
+               LIBS bouncekit_cfd bouncekit_core nlohmann_json::nlohmann_json)
 target_compile_definitions(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE BOUNCEKIT_EXE="$<TARGET_FILE:bouncekit>")
 add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 

@@ -84,6 +84,15 @@ CfdCase load_case(const std::filesystem::path& file) {
     s.reject_unknown_keys();
     if (b.kind == BcKind::wall && b.normal != 0.0)
       throw InputError(s.where("normal") + ": a wall does not move normally (give 0 or leave it out)");
+    {  // Boundary::validate decides what runs; checked per side so the message names the line
+      Boundary one;
+      one.side[std::size_t(k)] = b;
+      try {
+        one.validate(c.grid);
+      } catch (const InputError& e) {
+        throw InputError(s.where("kind") + ": " + e.what());
+      }
+    }
     u_bc = std::max({u_bc, std::abs(b.tangential), std::abs(b.normal)});
     const std::string pre = std::string("boundary.") + sides[k];
     P.emplace_back(pre + ".kind", kind);
@@ -94,7 +103,7 @@ CfdCase load_case(const std::filesystem::path& file) {
   try {
     c.boundary.validate(c.grid);
   } catch (const InputError& e) {
-    throw InputError(bnd.where("") + ": " + e.what());
+    throw InputError(c.file.string() + ": [boundary]: " + e.what());
   }
 
   TomlReader time = root.table("time");
