@@ -276,10 +276,14 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   };
 
   std::unique_ptr<Progress> progress;
-  const bool by_steps = c.steady || c.dt;
+  // Progress: steps for a fixed dt; otherwise per mille of t_end, or for steady
+  // runs per mille of the way from the first rate down to tol in log scale
+  // (the rate falls about exponentially in t, so the ETA is meaningful).
+  const bool by_steps = !c.steady && c.dt;
   const std::size_t total =
-      c.steady ? std::size_t(c.max_steps)
-               : (c.dt ? std::size_t(std::min<double>(double(c.max_steps), std::ceil(c.t_end / *c.dt - 1e-9))) : 1000);
+      by_steps ? std::size_t(std::min<double>(double(c.max_steps), std::ceil(c.t_end / *c.dt - 1e-9))) : 1000;
+  double rate0 = 0;
+  std::size_t shown = 0;
   if (!opt.quiet) progress = std::make_unique<Progress>("cfd " + c.file.filename().string(), total);
 
   while (!done()) {
@@ -323,7 +327,20 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       write_series();
       save_checkpoint();
     }
-    if (progress) progress->update(by_steps ? std::size_t(s.step) : std::size_t(1000 * std::min(1.0, s.t / c.t_end)));
+    if (progress) {
+      std::size_t done_now = 0;
+      if (by_steps) {
+        done_now = std::size_t(s.step);
+      } else if (c.steady) {
+        if (rate0 == 0) rate0 = std::max(tot.rate, 10 * c.tol);
+        const double f = std::log(rate0 / std::max(tot.rate, 1e-300)) / std::log(rate0 / c.tol);
+        done_now = tot.converged ? 1000 : std::size_t(1000 * std::clamp(f, 0.0, 0.999));
+      } else {
+        done_now = std::size_t(1000 * std::min(1.0, s.t / c.t_end));
+      }
+      shown = std::max(shown, done_now);
+      progress->update(shown);
+    }
   }
   if (progress) progress->finish();
   // The end: a checkpoint (so the run can be extended), then a last frame if the interval missed it.

@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE cfd_case
 #include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
+#include <cmath>
 #include <string>
 
 #include "bouncekit/cfd/case.hpp"
@@ -125,4 +126,16 @@ BOOST_DATA_TEST_CASE(errors_name_file_line_and_key, bdata::make(kBad), b) {
   BOOST_TEST_MESSAGE(b.what << ": " << msg);
   BOOST_TEST(msg.find(b.expect1) != std::string::npos, b.what << ": " << msg);
   BOOST_TEST(msg.find(b.expect2) != std::string::npos, b.what << ": " << msg);
+}
+
+// The example cases shipped in verify/cases/ load (steady 64^2 Re 100, 128^2 Re 1000).
+BOOST_AUTO_TEST_CASE(shipped_cavity_cases_load) {
+  const std::filesystem::path dir = std::filesystem::path(BOUNCEKIT_TEST_DATA_DIR) / ".." / "verify" / "cases";
+  const CfdCase a = load_case(dir / "cavity-re100.toml");
+  BOOST_TEST(a.grid.nx() == 64);
+  BOOST_TEST(a.steady);
+  BOOST_TEST(std::abs(a.density / a.viscosity - 100.0) < 1e-9);  // Re = rho U L / mu (U = L = 1); 0.01 is not exact in binary
+  const CfdCase b = load_case(dir / "cavity-re1000.toml");
+  BOOST_TEST(b.grid.nx() == 128);
+  BOOST_TEST(std::abs(b.density / b.viscosity - 1000.0) < 1e-9);  // 1/0.001 within round-off
 }
