@@ -283,6 +283,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   const std::size_t total =
       by_steps ? std::size_t(std::min<double>(double(c.max_steps), std::ceil(c.t_end / *c.dt - 1e-9))) : 1000;
   double rate0 = 0;
+  std::vector<double> last_row;  // the last step's row, recorded at the end if the interval missed it
   std::size_t shown = 0;
   if (!opt.quiet) progress = std::make_unique<Progress>("cfd " + c.file.filename().string(), total);
 
@@ -319,9 +320,9 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     tot.rate = sr.max_du / dt;
     tot.last_dt = dt;
     if (c.steady && s.step > 1 && tot.rate < c.tol) tot.converged = true;
-    const bool last = done();
-    if (s.step % c.every_timeseries == 0 || last)
-      ts.add_row({s.t, dt, double(sr.outer), sr.mass_residual, sr.continuity, tot.rate});
+    const std::vector<double> row{s.t, dt, double(sr.outer), sr.mass_residual, sr.continuity, tot.rate};
+    if (s.step % c.every_timeseries == 0) ts.add_row(row);
+    last_row = row;
     if (c.every_vtk > 0 && s.step % c.every_vtk == 0) write_frame();
     if (c.every_checkpoint > 0 && s.step % c.every_checkpoint == 0) {
       write_series();
@@ -345,7 +346,9 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   if (progress) progress->finish();
   // The end: a checkpoint (so the run can be extended), then a last frame if the interval missed it.
   if (c.every_checkpoint > 0 && last_ckpt != s.step) save_checkpoint();
+  // Both after the checkpoint, so that a run extended by --resume stays the same as an uninterrupted one.
   if (c.every_vtk > 0 && (vtk.frames().empty() || s.step % c.every_vtk != 0)) write_frame();
+  if (!last_row.empty() && s.step % c.every_timeseries != 0) ts.add_row(last_row);
   write_series();
   {
     const auto t0 = Clock::now();
