@@ -34,54 +34,86 @@ struct Face {
   double D = 0;      // diffusive conductance mu A / delta
   double nb = 0;     // neighbour value
   bool fixed = false;  // neighbour is a boundary value (goes to the source)
+  bool wrap = false;   // neighbour is across the periodic seam (axis 1)
   double dq = 0;     // QUICK - upwind face value
 };
 
 // The four faces (W, E, S, N) of every interior momentum node, from the
-// velocity field (fluxes, neighbour values) of one iterate.
+// velocity field (fluxes, neighbour values) of one iterate, and the
+// implicit sink coefficient of the node (the hoop stress, axisymmetric v only).
 struct Faces4 {
   Face f[4];
+  double sink = 0;
 };
 
-// u-node (i, j), 1 <= i <= nx-1.
+inline int wrap_index(int k, int n) { return ((k % n) + n) % n; }
+inline int wrap_shift(int k, int n) { return (k - wrap_index(k, n)) / n; }
+
+// Periodic in axis 1: the distance between the centres of cells nx-1 and 0 across the seam.
+inline double seam_gap(const Axis& X) { return 0.5 * (X.width(X.cells() - 1) + X.width(0)); }
+
+// The u control volume around x-face (i, j) (i = 0 is the seam face when periodic).
+inline double u_vol(const Grid& g, const Boundary& bc, int i, int j) {
+  if (bc.periodic1() && i == 0) return seam_gap(g.x()) * g.xface_area(j);
+  return g.u_volume(i, j);
+}
+
+// u-node (i, j): 1 <= i <= nx-1, and i = 0 (the seam) when periodic in axis 1.
 Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u, const YFaceField& v, int i, int j) {
   const Axis &X = g.x(), &Y = g.y();
   const int nx = g.nx(), ny = g.ny();
+  const bool per = bc.periodic1(), axis = bc.axis_south();
   const double uS = bc[Side::south].tangential, uN = bc[Side::north].tangential;
+  const double L = X.hi() - X.lo();
   Faces4 r;
   const double Ax = g.xface_area(j);
+  const int cw = per ? wrap_index(i - 1, nx) : i - 1;  // the cell west of the node
+  const double ww = X.width(cw);
   // Along x: nodes u(k, j) at X.face[k], k = 0..nx; face k at X.centre[k].
+  // Periodic: node k for any integer k is u(k mod nx) shifted by whole periods.
   auto px = [&](int k) { return X.face[k]; };
   auto vx = [&](int k) { return u(k, j); };
+  auto ppx = [&](int m) { const int k = m - nx; return X.face[wrap_index(k, nx)] + L * wrap_shift(k, nx); };
+  auto pvx = [&](int m) { return u(wrap_index(m - nx, nx), j); };
+  auto dq_x = [&](int k, double xf, double F) {
+    return per ? quick_minus_upwind(ppx, pvx, 4 * nx, k + nx, xf, F) : quick_minus_upwind(px, vx, nx + 1, k, xf, F);
+  };
   {
-    const double Fw = 0.5 * (u(i - 1, j) + u(i, j)) * Ax;
+    const double uW = u(cw, j);
+    const double Fw = 0.5 * (uW + u(i, j)) * Ax;
     Face& w = r.f[0];
     w.F = -Fw;
-    w.D = mu * Ax / X.width(i - 1);
-    w.nb = u(i - 1, j);
-    w.fixed = (i - 1 == 0);
-    w.dq = quick_minus_upwind(px, vx, nx + 1, i - 1, X.centre[i - 1], Fw);
-    const double Fe = 0.5 * (u(i, j) + u(i + 1, j)) * Ax;
+    w.D = mu * Ax / ww;
+    w.nb = uW;
+    w.fixed = !per && (i - 1 == 0);
+    w.wrap = per && i == 0;
+    w.dq = dq_x(i - 1, i == 0 ? X.centre[nx - 1] - L : X.centre[i - 1], Fw);
+    const double Fe = 0.5 * (u(i, j) + u(i + 1, j)) * Ax;  // u(nx, j) = u(0, j) when periodic
     Face& e = r.f[1];
     e.F = Fe;
     e.D = mu * Ax / X.width(i);
     e.nb = u(i + 1, j);
-    e.fixed = (i + 1 == nx);
-    e.dq = quick_minus_upwind(px, vx, nx + 1, i, X.centre[i], Fe);
+    e.fixed = !per && (i + 1 == nx);
+    e.wrap = per && (i + 1 == nx);
+    e.dq = dq_x(i, X.centre[i], Fe);
   }
   // Along y: extended nodes m = 0 (south wall), 1..ny (centres), ny+1 (north wall).
-  auto py = [&](int m) { return m == 0 ? Y.lo() : m == ny + 1 ? Y.hi() : Y.centre[m - 1]; };
-  auto vy = [&](int m) { return m == 0 ? uS : m == ny + 1 ? uN : u(i, m - 1); };
-  const double hw = 0.5 * X.width(i - 1), he = 0.5 * X.width(i), gap = hw + he;
+  // On the symmetry axis u_z is even in r: node 0 is the mirror image of the first centre.
+  auto py = [&](int m) {
+    return m == 0 ? (axis ? -Y.centre[0] : Y.lo()) : m == ny + 1 ? Y.hi() : Y.centre[m - 1];
+  };
+  auto vy = [&](int m) { return m == 0 ? (axis ? u(i, 0) : uS) : m == ny + 1 ? uN : u(i, m - 1); };
+  const double hw = 0.5 * ww, he = 0.5 * X.width(i), gap = hw + he;
   {
-    const double Fs = (v(i - 1, j) * hw + v(i, j) * he) * g.metric_face(j);
+    // On the axis metric_face(0) = 0: no flux, no conductance.
+    const double Fs = (v(cw, j) * hw + v(i, j) * he) * g.metric_face(j);
     Face& s = r.f[2];
     s.F = -Fs;
     s.D = mu * gap * g.metric_face(j) / Y.centre_gap(j);
     s.nb = vy(j);
     s.fixed = (j == 0);
     s.dq = quick_minus_upwind(py, vy, ny + 2, j, Y.face[j], Fs);
-    const double Fn = (v(i - 1, j + 1) * hw + v(i, j + 1) * he) * g.metric_face(j + 1);
+    const double Fn = (v(cw, j + 1) * hw + v(i, j + 1) * he) * g.metric_face(j + 1);
     Face& n = r.f[3];
     n.F = Fn;
     n.D = mu * gap * g.metric_face(j + 1) / Y.centre_gap(j + 1);
@@ -96,28 +128,40 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
 Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u, const YFaceField& v, int i, int j) {
   const Axis &X = g.x(), &Y = g.y();
   const int nx = g.nx(), ny = g.ny();
+  const bool per = bc.periodic1(), axi = g.geometry() == Geometry::axisymmetric;
   const double vW = bc[Side::west].tangential, vE = bc[Side::east].tangential;
+  const double L = X.hi() - X.lo();
   Faces4 r;
   // Along x: extended nodes m = 0 (west wall), 1..nx (centres), nx+1 (east wall).
+  // Periodic: node m for any integer m is the centre of cell (m-1) mod nx, shifted by whole periods.
   auto px = [&](int m) { return m == 0 ? X.lo() : m == nx + 1 ? X.hi() : X.centre[m - 1]; };
   auto vx = [&](int m) { return m == 0 ? vW : m == nx + 1 ? vE : v(m - 1, j); };
+  auto ppx = [&](int q) { const int k = q - nx - 1; return X.centre[wrap_index(k, nx)] + L * wrap_shift(k, nx); };
+  auto pvx = [&](int q) { return v(wrap_index(q - nx - 1, nx), j); };
+  auto dq_x = [&](int m, double xf, double F) {
+    return per ? quick_minus_upwind(ppx, pvx, 4 * nx, m + nx, xf, F) : quick_minus_upwind(px, vx, nx + 2, m, xf, F);
+  };
   const double hs = 0.5 * Y.width(j - 1), hn = 0.5 * Y.width(j), gap = hs + hn;
-  const double Ay = gap * g.metric_face(j);  // face of the v-cell normal to axis 1
+  // The v-cell's face normal to axis 1. Axisymmetric: the exact integral of
+  // r dr over the cell's radial span, as in its volume.
+  const double Ay = axi ? g.v_volume(i, j) / X.width(i) : gap * g.metric_face(j);
   {
     const double Fw = (u(i, j - 1) * hs * g.metric_centre(j - 1) + u(i, j) * hn * g.metric_centre(j));
     Face& w = r.f[0];
     w.F = -Fw;
-    w.D = mu * Ay / X.centre_gap(i);
-    w.nb = vx(i);
-    w.fixed = (i == 0);
-    w.dq = quick_minus_upwind(px, vx, nx + 2, i, X.face[i], Fw);
+    w.D = mu * Ay / (per && i == 0 ? seam_gap(X) : X.centre_gap(i));
+    w.nb = per && i == 0 ? v(nx - 1, j) : vx(i);
+    w.fixed = !per && (i == 0);
+    w.wrap = per && (i == 0);
+    w.dq = dq_x(i, X.face[i], Fw);
     const double Fe = (u(i + 1, j - 1) * hs * g.metric_centre(j - 1) + u(i + 1, j) * hn * g.metric_centre(j));
     Face& e = r.f[1];
     e.F = Fe;
-    e.D = mu * Ay / X.centre_gap(i + 1);
-    e.nb = vx(i + 2);
-    e.fixed = (i + 1 == nx);
-    e.dq = quick_minus_upwind(px, vx, nx + 2, i + 1, X.face[i + 1], Fe);
+    e.D = mu * Ay / (per && i + 1 == nx ? seam_gap(X) : X.centre_gap(i + 1));
+    e.nb = per && i + 1 == nx ? v(0, j) : vx(i + 2);
+    e.fixed = !per && (i + 1 == nx);
+    e.wrap = per && (i + 1 == nx);
+    e.dq = dq_x(i + 1, X.face[i + 1], Fe);
   }
   // Along y: nodes v(i, k) at Y.face[k], k = 0..ny; face k at Y.centre[k].
   auto py = [&](int k) { return Y.face[k]; };
@@ -140,6 +184,14 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     n.fixed = (j + 1 == ny);
     n.dq = quick_minus_upwind(py, vy, ny + 1, j, Y.centre[j], Fn);
   }
+  // Hoop stress. The viscous term here is the Laplacian form mu lap(u)
+  // (uniform mu, div u = 0: div 2 mu D = mu lap u), whose radial component in
+  // (z, r) is mu [ (1/r) d/dr (r du_r/dr) + d2u_r/dz2 - u_r / r^2 ]. The fluxes
+  // above are the first two; the last, integrated over the v-cell, is
+  // -mu u_r V / r^2 (with r at the v-node). The stress-divergence form
+  // writes it as -2 mu u_r / r^2 together with the transpose-gradient terms,
+  // which the Laplacian form has already folded in.
+  if (axi) r.sink = mu * g.v_volume(i, j) / (Y.face[j] * Y.face[j]);
   return r;
 }
 
@@ -150,24 +202,41 @@ inline double apply_L(const Faces4& f, double uP, double rho) {
     const double up = x.F >= 0 ? uP : x.nb;
     L += -rho * x.F * (up + x.dq) + x.D * (x.nb - uP);
   }
-  return L;
+  return L - f.sink * uP;
 }
 
 // A 5-point system on an (ni, nj) field, i fastest; fixed nodes are identity rows.
+// Periodic in i (np < ni or wW/wE set): column 0 links west to column np-1
+// (wW) and column np-1 east to column 0 (wE); columns np..ni-1 are copies
+// of columns 0..ni-np-1 (u(nx, j) = u(0, j)). The row sweeps solve the
+// seam links implicitly (cyclic tridiagonal): lagging them made the loose
+// inner solve too inexact for SIMPLE (outer iterations diverged on a
+// uniform periodic channel). The column sweeps take them from the latest iterate.
 struct System {
-  int ni = 0, nj = 0;
-  std::vector<double> aP, aW, aE, aS, aN, b;
+  int ni = 0, nj = 0, np = 0;
+  bool cyclic = false;  // periodic in i: rows are solved as cyclic tridiagonal systems
+  std::vector<double> aP, aW, aE, aS, aN, wW, wE, b;
   System(int ni_, int nj_)
-      : ni(ni_), nj(nj_), aP(std::size_t(ni) * nj, 1.0), aW(aP.size(), 0.0), aE(aP.size(), 0.0),
-        aS(aP.size(), 0.0), aN(aP.size(), 0.0), b(aP.size(), 0.0) {}
+      : ni(ni_), nj(nj_), np(ni_), aP(std::size_t(ni) * nj, 1.0), aW(aP.size(), 0.0), aE(aP.size(), 0.0),
+        aS(aP.size(), 0.0), aN(aP.size(), 0.0), wW(aP.size(), 0.0), wE(aP.size(), 0.0), b(aP.size(), 0.0) {}
+  double seam(const std::vector<double>& x, std::size_t k, int i) const {
+    double r = 0;
+    if (i == 0) r += wW[k] * x[k + np - 1];
+    if (i == np - 1) r += wE[k] * x[k - (np - 1)];
+    return r;
+  }
+  void copy_columns(std::vector<double>& x) const {
+    for (int j = 0; j < nj; ++j)
+      for (int i = np; i < ni; ++i) x[std::size_t(j) * ni + i] = x[std::size_t(j) * ni + i - np];
+  }
 };
 
 double residual_l2(const System& s, const std::vector<double>& x) {
   double r2 = 0;
   for (int j = 0; j < s.nj; ++j)
-    for (int i = 0; i < s.ni; ++i) {
+    for (int i = 0; i < s.np; ++i) {
       const std::size_t k = std::size_t(j) * s.ni + i;
-      double r = s.b[k] - s.aP[k] * x[k];
+      double r = s.b[k] - s.aP[k] * x[k] + s.seam(x, k, i);
       if (i > 0) r += s.aW[k] * x[k - 1];
       if (i + 1 < s.ni) r += s.aE[k] * x[k + 1];
       if (j > 0) r += s.aS[k] * x[k - s.ni];
@@ -177,16 +246,69 @@ double residual_l2(const System& s, const std::vector<double>& x) {
   return std::sqrt(r2);
 }
 
+struct RowBuffers {
+  std::vector<double> lo, di, up, r, y, z, c, d;
+  explicit RowBuffers(int n) : lo(n), di(n), up(n), r(n), y(n), z(n), c(n), d(n) {}
+};
+
+// Thomas: -lo[i] x[i-1] + di[i] x[i] - up[i] x[i+1] = r[i], i < n.
+void thomas(int n, RowBuffers& b, const std::vector<double>& r, std::vector<double>& x) {
+  for (int i = 0; i < n; ++i) {
+    const double den = b.di[i] - (i > 0 ? b.lo[i] * b.c[i - 1] : 0.0);
+    b.c[i] = (i + 1 < n ? b.up[i] : 0.0) / den;
+    b.d[i] = (r[i] + (i > 0 ? b.lo[i] * b.d[i - 1] : 0.0)) / den;
+  }
+  for (int i = n - 1; i >= 0; --i) x[i] = b.d[i] + (i + 1 < n ? b.c[i] * x[i + 1] : 0.0);
+}
+
+// One periodic row j over columns 0..np-1, the seam links implicit:
+// Sherman-Morrison on the cyclic tridiagonal matrix (Numerical Recipes'
+// cyclic), then the copy columns.
+void cyclic_row(const System& s, std::vector<double>& x, int j, RowBuffers& b) {
+  const int ni = s.ni, nj = s.nj, n = s.np;
+  const std::size_t k0 = std::size_t(j) * ni;
+  for (int i = 0; i < n; ++i) {
+    const std::size_t k = k0 + i;
+    double rhs = s.b[k];
+    if (j > 0) rhs += s.aS[k] * x[k - ni];
+    if (j + 1 < nj) rhs += s.aN[k] * x[k + ni];
+    b.r[i] = rhs;
+    b.lo[i] = i > 0 ? s.aW[k] : 0.0;
+    b.up[i] = i + 1 < n ? s.aE[k] : 0.0;
+    b.di[i] = s.aP[k];
+  }
+  const double beta = -s.wW[k0], alpha = -s.wE[k0 + n - 1];  // matrix entries (0, n-1) and (n-1, 0)
+  const double gamma = -b.di[0];
+  b.di[0] -= gamma;
+  b.di[n - 1] -= alpha * beta / gamma;
+  thomas(n, b, b.r, b.y);
+  std::fill(b.r.begin(), b.r.end(), 0.0);
+  b.r[0] = gamma;
+  b.r[n - 1] = alpha;
+  thomas(n, b, b.r, b.z);
+  const double fact = (b.y[0] + beta * b.y[n - 1] / gamma) / (1.0 + b.z[0] + beta * b.z[n - 1] / gamma);
+  for (int i = 0; i < n; ++i) x[k0 + i] = b.y[i] - fact * b.z[i];
+  for (int i = n; i < ni; ++i) x[k0 + i] = x[k0 + i - n];
+}
+
 // Alternating-direction line Gauss-Seidel with the Thomas algorithm.
 int adi(const System& s, std::vector<double>& x, int max_sweeps, double reduction) {
   const int ni = s.ni, nj = s.nj;
   std::vector<double> c(std::size_t(std::max(ni, nj))), d(c.size());
+  RowBuffers buf(ni);
   const double r0 = residual_l2(s, x);
-  if (r0 == 0) return 0;
+  if (r0 == 0) {
+    s.copy_columns(x);
+    return 0;
+  }
   int sweep = 0;
   for (; sweep < max_sweeps;) {
     ++sweep;
     for (int j = 0; j < nj; ++j) {  // rows along i
+      if (s.cyclic) {
+        cyclic_row(s, x, j, buf);
+        continue;
+      }
       for (int i = 0; i < ni; ++i) {
         const std::size_t k = std::size_t(j) * ni + i;
         double rhs = s.b[k];
@@ -205,7 +327,7 @@ int adi(const System& s, std::vector<double>& x, int max_sweeps, double reductio
     for (int i = 0; i < ni; ++i) {  // columns along j
       for (int j = 0; j < nj; ++j) {
         const std::size_t k = std::size_t(j) * ni + i;
-        double rhs = s.b[k];
+        double rhs = s.b[k] + s.seam(x, k, i);
         if (i > 0) rhs += s.aW[k] * x[k - 1];
         if (i + 1 < ni) rhs += s.aE[k] * x[k + 1];
         const double a = j > 0 ? s.aS[k] : 0.0;
@@ -218,6 +340,7 @@ int adi(const System& s, std::vector<double>& x, int max_sweeps, double reductio
         x[k] = d[j] + (j + 1 < nj ? c[j] * x[k + ni] : 0.0);
       }
     }
+    s.copy_columns(x);
     if (residual_l2(s, x) <= reduction * r0) break;
   }
   return sweep;
@@ -226,11 +349,19 @@ int adi(const System& s, std::vector<double>& x, int max_sweeps, double reductio
 // Fills row k of the system from the faces of an interior node.
 inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, double vol, double dt, double ex,
                      double dp_area, double force, double alpha, double x_cur) {
-  double aP = rho * vol / dt;
+  double aP = rho * vol / dt + 0.5 * f.sink;
   double b = ex + dp_area + force * vol;
   double* anb[4] = {&sys.aW[k], &sys.aE[k], &sys.aS[k], &sys.aN[k]};
+  double* wrap[4] = {&sys.wW[k], &sys.wE[k], nullptr, nullptr};
   for (int q = 0; q < 4; ++q) {
     const Face& x = f.f[q];
+    if (x.wrap) {
+      *anb[q] = 0.0;
+      *wrap[q] = 0.5 * (x.D + rho * std::max(-x.F, 0.0));
+      aP += 0.5 * (x.D + rho * std::max(x.F, 0.0));
+      b -= 0.5 * rho * x.F * x.dq;
+      continue;
+    }
     aP += 0.5 * (x.D + rho * std::max(x.F, 0.0));
     const double a = 0.5 * (x.D + rho * std::max(-x.F, 0.0));
     b -= 0.5 * rho * x.F * x.dq;  // deferred correction: QUICK - upwind, from the latest iterate
@@ -251,11 +382,12 @@ inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, do
 MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt) {
   MomentumExplicit ex{XFaceField(g), YFaceField(g)};
   const int nx = g.nx(), ny = g.ny();
+  const int i0 = bc.periodic1() ? 0 : 1;
   for (int j = 0; j < ny; ++j)
-    for (int i = 1; i < nx; ++i) {
+    for (int i = i0; i < nx; ++i) {
       const double rho = m.rho_u(i, j);
       const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
-      ex.ru(i, j) = rho * g.u_volume(i, j) / dt * s.u(i, j) + 0.5 * apply_L(f, s.u(i, j), rho);
+      ex.ru(i, j) = rho * u_vol(g, bc, i, j) / dt * s.u(i, j) + 0.5 * apply_L(f, s.u(i, j), rho);
     }
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
@@ -269,18 +401,27 @@ MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material
 MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Material& m, const MomentumExplicit& ex,
                                 double dt, const MomentumSettings& set, FlowState& s) {
   const int nx = g.nx(), ny = g.ny();
-  MomentumResult res{XFaceField(g), YFaceField(g), 0, 0};
+  MomentumResult res{XFaceField(g), YFaceField(g), XFaceField(g), YFaceField(g), 0, 0};
   // Both systems are linearised about the same iterate (u, v): assemble both, then solve.
+  const bool per = bc.periodic1(), axi = g.geometry() == Geometry::axisymmetric;
+  const int i0 = per ? 0 : 1;
   System su(nx + 1, ny), sv(nx, ny + 1);
+  if (per) {
+    su.np = sv.np = nx;
+    su.cyclic = sv.cyclic = true;
+  }
   for (int j = 0; j < ny; ++j) {
     su.b[std::size_t(j) * (nx + 1)] = s.u(0, j);
     su.b[std::size_t(j) * (nx + 1) + nx] = s.u(nx, j);
-    for (int i = 1; i < nx; ++i) {
+    for (int i = i0; i < nx; ++i) {
       const std::size_t k = std::size_t(j) * (nx + 1) + i;
       const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
-      fill_row(su, k, f, m.rho_u(i, j), g.u_volume(i, j), dt, ex.ru(i, j),
-               (s.p(i - 1, j) - s.p(i, j)) * g.xface_area(j), s.fx(i, j), set.alpha_u, s.u(i, j));
+      const int iw = per && i == 0 ? nx - 1 : i - 1;
+      fill_row(su, k, f, m.rho_u(i, j), u_vol(g, bc, i, j), dt, ex.ru(i, j),
+               (s.p(iw, j) - s.p(i, j)) * g.xface_area(j), s.fx(i, j) + m.rho_u(i, j) * m.gravity1, set.alpha_u,
+               s.u(i, j));
       res.ap_u(i, j) = su.aP[k];
+      res.nb_u(i, j) = su.aW[k] + su.aE[k] + su.aS[k] + su.aN[k] + su.wW[k] + su.wE[k];
     }
   }
   for (int i = 0; i < nx; ++i) {
@@ -291,10 +432,16 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
     for (int i = 0; i < nx; ++i) {
       const std::size_t k = std::size_t(j) * nx + i;
       const Faces4 f = v_faces(g, bc, m.mu, s.u, s.v, i, j);
-      const double area = g.yface_area(i, j);  // the v-cell's pressure face, normal to axis 2
-      fill_row(sv, k, f, m.rho_v(i, j), g.v_volume(i, j), dt, ex.rv(i, j), (s.p(i, j - 1) - s.p(i, j)) * area,
-               s.fy(i, j), set.alpha_u, s.v(i, j));
+      // The pressure force: planar, the pressure difference times the
+      // v-cell's face normal to axis 2. Axisymmetric, the gradient times the
+      // volume: the pressure on the v-cell's sloping sides (p dA_r of the hoop
+      // direction) makes the net force -dp/dr V, not the face-area difference.
+      const double dp = s.p(i, j - 1) - s.p(i, j);
+      const double fp = axi ? dp / g.y().centre_gap(j) * g.v_volume(i, j) : dp * g.yface_area(i, j);
+      fill_row(sv, k, f, m.rho_v(i, j), g.v_volume(i, j), dt, ex.rv(i, j), fp,
+               s.fy(i, j) + m.rho_v(i, j) * m.gravity2, set.alpha_u, s.v(i, j));
       res.ap_v(i, j) = sv.aP[k];
+      res.nb_v(i, j) = sv.aW[k] + sv.aE[k] + sv.aS[k] + sv.aN[k] + sv.wW[k] + sv.wE[k];
     }
   res.sweeps_u = adi(su, s.u.data(), set.max_sweeps, set.sweep_reduction);
   res.sweeps_v = adi(sv, s.v.data(), set.max_sweeps, set.sweep_reduction);

@@ -11,11 +11,15 @@
 namespace bouncekit::cfd {
 
 PoissonCoefficients poisson_coefficients(const Grid& g, const Boundary& bc, double rho) {
-  (void)bc;  // walls only: boundary faces carry no correction (outflow would make them Dirichlet)
-  PoissonCoefficients c{XFaceField(g), YFaceField(g)};
+  // Walls and the axis: boundary faces carry no correction (outflow would make them Dirichlet).
+  PoissonCoefficients c{XFaceField(g), YFaceField(g), bc.periodic1()};
   const int nx = g.nx(), ny = g.ny();
   for (int j = 0; j < ny; ++j)
     for (int i = 1; i < nx; ++i) c.cx(i, j) = g.xface_area(j) / (rho * g.x().centre_gap(i));
+  if (c.periodic1) {
+    const double seam = 0.5 * (g.x().width(nx - 1) + g.x().width(0));
+    for (int j = 0; j < ny; ++j) c.cx(0, j) = c.cx(nx, j) = g.xface_area(j) / (rho * seam);
+  }
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) c.cy(i, j) = g.yface_area(i, j) / (rho * g.y().centre_gap(j));
   return c;
@@ -43,7 +47,7 @@ class LdltSolver final : public PressureSolver {
         double diag = 0;
         auto link = [&](double cf, int i2, int j2) {
           diag += cf;
-          const int k2 = id(i2, j2);
+          const int k2 = id((i2 + nx_) % nx_, j2);  // wraps only across a periodic seam (cf = 0 on walls)
           if (cf != 0 && k2 != 0) t.emplace_back(k, k2, -cf);
         };
         link(c.cx(i, j), i - 1, j);
@@ -115,6 +119,11 @@ PressureCorrection correct_pressure(const Grid& g, const PoissonCoefficients& c,
   const int nx = g.nx(), ny = g.ny();
   for (int j = 0; j < ny; ++j)
     for (int i = 1; i < nx; ++i) s.u(i, j) += tau * c.cx(i, j) * (pc(i - 1, j) - pc(i, j)) / g.xface_area(j);
+  if (c.periodic1)
+    for (int j = 0; j < ny; ++j) {
+      s.u(0, j) += tau * c.cx(0, j) * (pc(nx - 1, j) - pc(0, j)) / g.xface_area(j);
+      s.u(nx, j) = s.u(0, j);
+    }
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) s.v(i, j) += tau * c.cy(i, j) * (pc(i, j - 1) - pc(i, j)) / g.yface_area(i, j);
   for (std::size_t k = 0; k < pc.data().size(); ++k) s.p.data()[k] += alpha_p * pc.data()[k];

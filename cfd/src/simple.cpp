@@ -62,13 +62,15 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
     // p' iteration's error operator has eigenvalues in [tau_min/tau, 1] times
     // alpha_p, so the largest tau never over-corrects (the mean diverged on a
     // 1.2-stretched grid where tau varies with the cell size).
+    // SIMPLEC (set_.simplec) divides by a_P - sum a_nb instead (see SimpleSettings).
     double tau = 0;
+    const double c = set_.simplec ? 1.0 : 0.0;
     for (int j = 0; j < grid_.ny(); ++j)
       for (int i = 1; i < grid_.nx(); ++i)
-        tau = std::max(tau, mat_.rho_u(i, j) * grid_.u_volume(i, j) / mr.ap_u(i, j));
+        tau = std::max(tau, mat_.rho_u(i, j) * grid_.u_volume(i, j) / (mr.ap_u(i, j) - c * mr.nb_u(i, j)));
     for (int j = 1; j < grid_.ny(); ++j)
       for (int i = 0; i < grid_.nx(); ++i)
-        tau = std::max(tau, mat_.rho_v(i, j) * grid_.v_volume(i, j) / mr.ap_v(i, j));
+        tau = std::max(tau, mat_.rho_v(i, j) * grid_.v_volume(i, j) / (mr.ap_v(i, j) - c * mr.nb_v(i, j)));
     if (!(tau > 0)) tau = dt;
     rep.seconds_momentum += since(t0);
     t0 = Clock::now();

@@ -47,6 +47,8 @@ MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material
 struct MomentumResult {
   XFaceField ap_u;
   YFaceField ap_v;
+  XFaceField nb_u;  // sum of the neighbour coefficients (SIMPLEC's a_P - sum a_nb)
+  YFaceField nb_v;
   int sweeps_u = 0, sweeps_v = 0;
 };
 

@@ -24,10 +24,15 @@
 
 namespace bouncekit::cfd {
 
-// Face conductances of the p' equation (A / (rho delta)), zero on walls.
+// Face conductances of the p' equation (A / (rho delta)), zero on walls and
+// on the symmetry axis (its face area is 0). Periodic in axis 1: cx(0, j) =
+// cx(nx, j) is the seam face, linking cells (nx-1, j) and (0, j); with walls
+// (or the axis) on the other sides p' is still defined up to a constant only,
+// and pinning cell (0, 0) still removes it (the seam fluxes cancel in the sum).
 struct PoissonCoefficients {
   XFaceField cx;
   YFaceField cy;
+  bool periodic1 = false;
 };
 PoissonCoefficients poisson_coefficients(const Grid& g, const Boundary& bc, double rho);
 

@@ -23,6 +23,15 @@ struct SimpleSettings {
   double tol_mass = 1e-6;     // predictor continuity residual (dimensionless, see continuity_residual)
   double tol_velocity = 1e-6; // max |u^{k+1} - u^k| / U_ref between outer iterations
   std::string pressure_backend = "ldlt";
+  // Velocity-correction scale. false (SIMPLE): tau = max rho V / a_P. true
+  // (SIMPLEC, Van Doormaal & Raithby 1984): tau = max rho V / (a_P - sum a_nb).
+  // SIMPLE neglects the neighbours' response to p', so when diffusion
+  // dominates a_P (mu dt / (rho h^2) >> 1) the smooth p' modes are
+  // over-corrected by a_P / (a_P - sum a_nb) and the outer iterations
+  // diverge (measured: the periodic channel with mu dt / h^2 = 13 at
+  // alpha_p = 0.8). SIMPLEC is exact for smooth modes and under-corrects
+  // only the rough ones. Default false: the cavity cases were tuned with SIMPLE.
+  bool simplec = false;
   void validate() const;      // InputError on out-of-range values
 };
 

@@ -20,6 +20,9 @@ struct Material {
   double mu = 0.01;    // dynamic viscosity (uniform)
   XFaceField rho_u;    // density at x-faces
   YFaceField rho_v;    // density at y-faces
+  // Uniform gravity / body acceleration g of eq 2.14 (the rho g term of b in
+  // eq 3.1), along axis 1 and axis 2: the momentum source is rho g V.
+  double gravity1 = 0.0, gravity2 = 0.0;
   Material() = default;
   Material(const Grid& g, double rho, double mu_);  // uniform; InputError unless rho > 0, mu > 0
 };
