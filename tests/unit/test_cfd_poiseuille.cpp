@@ -22,6 +22,7 @@
 #define BOOST_TEST_MODULE cfd_poiseuille
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "bouncekit/cfd/steady.hpp"
@@ -192,7 +193,7 @@ struct MmsError {
   double ez = 0, er = 0;
 };
 MmsError run_mms(int n, double q0) {
-  const double k = 2 * M_PI, eps = 1e-6;
+  const double k = 2 * std::numbers::pi, eps = 1e-6;
   const double q = std::pow(q0, 16.0 / n);
   Grid g(make_axis(0.0, {{1.0, n, 1.0}}), make_axis(0.0, {{1.0, n, q}}), Geometry::axisymmetric);
   Boundary bc;
