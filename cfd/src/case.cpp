@@ -141,6 +141,7 @@ CfdCase load_case(const std::filesystem::path& file) {
     ss.momentum.sweep_reduction = s->real("sweep_reduction", 1e-12, 1.0, ss.momentum.sweep_reduction);
     ss.tol_mass = s->real("tol_mass", 1e-300, 1.0, ss.tol_mass);
     ss.tol_velocity = s->real("tol_velocity", 1e-300, 1.0, ss.tol_velocity);
+    ss.simplec = s->boolean("simplec", ss.simplec);  // SIMPLEC velocity correction (diffusion-dominated runs)
     c.u_ref = s->real("u_ref", 1e-300, 1e30, u_bc > 0 ? u_bc : 1.0);
     s->reject_unknown_keys();
   } else {
@@ -155,6 +156,7 @@ CfdCase load_case(const std::filesystem::path& file) {
   P.emplace_back("simple.tol_mass", exact(c.simple.tol_mass));
   P.emplace_back("simple.tol_velocity", exact(c.simple.tol_velocity));
   P.emplace_back("simple.u_ref", exact(c.u_ref));
+  P.emplace_back("simple.simplec", c.simple.simplec ? "true" : "false");
 
   if (auto o = root.optional_table("output")) {
     c.every_timeseries = long(o->integer("timeseries", 1, 1'000'000'000, 1));

@@ -117,11 +117,10 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   const fs::path ckpt_file = opt.out / "checkpoint.bkc";
   const Grid& g = c.grid;
   Material mat(g, c.density, c.viscosity);
+  mat.gravity1 = c.gravity1;  // the rho g body force of eq 2.14; fx, fy stay for the rigidity force
+  mat.gravity2 = c.gravity2;
   SimpleSolver solver(g, c.boundary, mat, c.simple, c.u_ref);
   FlowState s(g);
-  // Gravity as a uniform body force rho g (on the faces where each momentum equation lives).
-  for (double& f : s.fx.data()) f = c.density * c.gravity1;
-  for (double& f : s.fy.data()) f = c.density * c.gravity2;
 
   TimeSeries ts({"t", "dt", "outer", "mass_residual", "continuity", "max_du_dt"});
   VtkSeries vtk(opt.out, "fields");
