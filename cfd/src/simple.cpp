@@ -43,6 +43,26 @@ SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings 
   seconds_factor_ = since(t0);
 }
 
+namespace {
+// SIMPLE's d = V/a_P as one scalar for the field: tau = max rho V / a_P. The
+// p' iteration's error operator has eigenvalues in [tau_min/tau, 1] times
+// alpha_p, so the largest tau never over-corrects (the mean diverged on a
+// 1.2-stretched grid where tau varies with the cell size). SIMPLEC divides by
+// a_P - sum a_nb instead (see SimpleSettings). One scalar keeps the p' matrix
+// fixed, so it is factored once per run.
+double correction_scale(const Grid& g, const Material& mat, const MomentumResult& mr, bool simplec, double dt) {
+  double tau = 0;
+  const double c = simplec ? 1.0 : 0.0;
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 1; i < g.nx(); ++i)
+      tau = std::max(tau, mat.rho_u(i, j) * g.u_volume(i, j) / (mr.ap_u(i, j) - c * mr.nb_u(i, j)));
+  for (int j = 1; j < g.ny(); ++j)
+    for (int i = 0; i < g.nx(); ++i)
+      tau = std::max(tau, mat.rho_v(i, j) * g.v_volume(i, j) / (mr.ap_v(i, j) - c * mr.nb_v(i, j)));
+  return tau > 0 ? tau : dt;
+}
+}  // namespace
+
 StepReport SimpleSolver::step(FlowState& s, double dt) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t) + ": bad dt " + fmt_g(dt));
@@ -58,20 +78,7 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
     const YFaceField vk = s.v;
     t0 = Clock::now();
     const MomentumResult mr = predict_velocity(grid_, bc_, mat_, ex, dt, set_.momentum, s);
-    // SIMPLE's d = A/a_P, one scalar for the field: tau = max rho V / a_P. The
-    // p' iteration's error operator has eigenvalues in [tau_min/tau, 1] times
-    // alpha_p, so the largest tau never over-corrects (the mean diverged on a
-    // 1.2-stretched grid where tau varies with the cell size).
-    // SIMPLEC (set_.simplec) divides by a_P - sum a_nb instead (see SimpleSettings).
-    double tau = 0;
-    const double c = set_.simplec ? 1.0 : 0.0;
-    for (int j = 0; j < grid_.ny(); ++j)
-      for (int i = 1; i < grid_.nx(); ++i)
-        tau = std::max(tau, mat_.rho_u(i, j) * grid_.u_volume(i, j) / (mr.ap_u(i, j) - c * mr.nb_u(i, j)));
-    for (int j = 1; j < grid_.ny(); ++j)
-      for (int i = 0; i < grid_.nx(); ++i)
-        tau = std::max(tau, mat_.rho_v(i, j) * grid_.v_volume(i, j) / (mr.ap_v(i, j) - c * mr.nb_v(i, j)));
-    if (!(tau > 0)) tau = dt;
+    const double tau = correction_scale(grid_, mat_, mr, set_.simplec, dt);
     rep.seconds_momentum += since(t0);
     t0 = Clock::now();
     const PressureCorrection pc = correct_pressure(grid_, pc_, *solver_, tau, set_.alpha_p, u_ref_, s);
