@@ -322,4 +322,21 @@ SphereWallResult simulate(const SphereWallParams& p) {
   return out;
 }
 
+SphereWallParams basset_release_case(double St_t, double rho_ratio, bool history) {
+  SphereWallParams p;
+  p.St_t = St_t;
+  p.rho_ratio = rho_ratio;
+  p.e_dc = 0.97;
+  p.h0 = 1e6;  // never reaches the wall
+  p.h_min = 1e-3;
+  p.U0 = 0.0;
+  p.wall_drag = false;
+  p.added_mass.model = AddedMassModel::constant;
+  p.history.enabled = history;
+  p.history.t_min = 1e-6;
+  p.t_end = 20.0 * St_t;
+  p.record_trajectory = true;
+  return p;
+}
+
 }  // namespace bouncekit::reduced

@@ -13,22 +13,7 @@ using namespace bouncekit::reduced;
 
 namespace {
 constexpr double kR = 8.342;
-SphereWallParams released(double St, bool history) {
-  SphereWallParams p;
-  p.St_t = St;
-  p.rho_ratio = kR;
-  p.e_dc = 0.97;
-  p.h0 = 1e6;
-  p.h_min = 1e-3;
-  p.U0 = 0.0;
-  p.wall_drag = false;
-  p.added_mass.model = AddedMassModel::constant;
-  p.history.enabled = history;
-  p.history.t_min = 1e-6;
-  p.t_end = 20.0 * St;
-  p.record_trajectory = true;
-  return p;
-}
+SphereWallParams released(double St, bool history) { return basset_release_case(St, kR, history); }
 SphereWallParams bounce(double St, double hmin) {
   SphereWallParams p;
   p.St_t = St;

@@ -41,22 +41,7 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 
   return buf;
 }
 
-SphereWallParams release_from_rest(double St, bool history) {
-  SphereWallParams p;
-  p.St_t = St;
-  p.rho_ratio = kRhoRatio;
-  p.e_dc = 0.97;
-  p.h0 = 1e6;  // never reaches the wall
-  p.h_min = 1e-3;
-  p.U0 = 0.0;
-  p.wall_drag = false;
-  p.added_mass.model = AddedMassModel::constant;
-  p.history.enabled = history;
-  p.history.t_min = 1e-6;
-  p.t_end = 20.0 * St;
-  p.record_trajectory = true;
-  return p;
-}
+SphereWallParams release_from_rest(double St, bool history) { return basset_release_case(St, kRhoRatio, history); }
 }  // namespace
 
 CheckResult check_history_startup(const CheckContext& ctx) {

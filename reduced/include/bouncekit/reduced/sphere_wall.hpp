@@ -137,4 +137,9 @@ HistoryKernel history_kernel_for(const SphereWallParams& p);
 
 SphereWallResult simulate(const SphereWallParams& p);
 
+// The case of basset_release_closed_form (history.hpp): a sphere released
+// from rest in unbounded fluid (lambda = 1, C_M = 1/2, the wall never reached),
+// with or without the history force, followed to t = 20 St_t.
+SphereWallParams basset_release_case(double St_t, double rho_ratio, bool history);
+
 }  // namespace bouncekit::reduced
