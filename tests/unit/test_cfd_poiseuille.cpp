@@ -22,11 +22,11 @@
 #define BOOST_TEST_MODULE cfd_poiseuille
 #include <boost/test/unit_test.hpp>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "bouncekit/cfd/steady.hpp"
 #include "bouncekit/error.hpp"
+#include "bouncekit/verify/mms.hpp"
 
 using namespace bouncekit;
 using namespace bouncekit::cfd;
@@ -167,92 +167,31 @@ BOOST_AUTO_TEST_CASE(bad_periodic_and_axis_input) {
   BOOST_CHECK_THROW(Boundary{}.validate(ga), InputError);  // no axis on the south side
 }
 
-// 3. The hoop term and the radial momentum equation: a manufactured
-//    axisymmetric Stokes flow in a pipe (R = 1) periodic in z (period 1,
-//    k = 2 pi), from the stream function psi = r^2 (1 - r^2)^2 sin(kz):
-//      u_z = (1/r) dpsi/dr = A(r) sin kz,   A = 2 (1 - r^2)(1 - 3 r^2) = 2 - 8 r^2 + 6 r^4,
-//      u_r = -(1/r) dpsi/dz = B(r) cos kz,  B = -k r (1 - r^2)^2 = -k (r - 2 r^3 + r^5),
-//    divergence-free, zero on the wall r = 1, u_r = 0 and u_z even on the axis,
-//    with p = 0. The source is f = -mu lap u (vector Laplacian):
-//      lap u_z = [A'' + A'/r - k^2 A] sin kz = [-32 + 96 r^2 - k^2 A] sin kz,
-//      lap u_r = [B'' + B'/r - B/r^2 - k^2 B] cos kz = [-k (-16 r + 24 r^3) - k^2 B] cos kz,
-//    both finite at r = 0 (the 1/r and 1/r^2 parts cancel: this is why psi
-//    starts at r^2 and u_r at r). The hoop part -B/r^2 = k (1/r - 2 r + r^3) is
-//    O(1/r) near the axis: with the stress-form -2 mu u_r / r^2 put into this
-//    Laplacian-form operator instead, the measured L2 errors stall at 4-5 %
-//    (order -0.1 .. -0.4) where the correct term gives order 2.
-//    Convection: the amplitude is eps = 1e-6 (rho = mu = 1), so the
-//    convective terms, which the source leaves out, are O(eps^2), 1e-6 of the
-//    viscous ones, far below the discretisation error of the grids (>= 1e-4 relative).
+// 3. The hoop term and the radial momentum equation: the manufactured
+//    axisymmetric Stokes flow in a pipe (R = 1) periodic in z of
+//    verify/include/bouncekit/verify/mms.hpp (psi = r^2 (1 - r^2)^2 sin 2 pi z,
+//    p = cos 2 pi z cos pi r; the source and why the hoop term matters are
+//    derived there), shared with the verify check cfd-mms-axi.
 //    Check: the L2 (volume-weighted) errors of u_z and u_r fall at order >= 1.9
 //    on 3 grids (the bar), uniform in z and r, and with r stretched
 //    (ratio q = 0.9^(16/n), finer at the wall) to exercise the exact v-cell
 //    volumes and faces.
 namespace {
-struct MmsError {
-  double ez = 0, er = 0;
-};
-MmsError run_mms(int n, double q0) {
-  const double k = 2 * std::numbers::pi, eps = 1e-6;
-  const double q = std::pow(q0, 16.0 / n);
-  Grid g(make_axis(0.0, {{1.0, n, 1.0}}), make_axis(0.0, {{1.0, n, q}}), Geometry::axisymmetric);
-  Boundary bc;
-  bc[Side::west].kind = bc[Side::east].kind = BcKind::periodic;
-  bc[Side::south].kind = BcKind::symmetry_axis;
-  SimpleSettings ss;
-  ss.simplec = true;  // diffusion-dominated, as above
-  ss.tol_mass = 1e-13;
-  ss.tol_velocity = 1e-13;
-  ss.max_outer = 5;
-  SimpleSolver solver(g, bc, Material(g, 1.0, 1.0), ss, eps);
-  FlowState s(g);
-  auto A = [](double r) { return 2 - 8 * r * r + 6 * r * r * r * r; };
-  auto B = [k](double r) { return -k * (r - 2 * r * r * r + r * r * r * r * r); };
-  for (int j = 0; j < g.ny(); ++j)
-    for (int i = 0; i <= g.nx(); ++i) {
-      const double r = g.y().centre[j], z = g.x().face[i];
-      s.fx(i, j) = -eps * (-32 + 96 * r * r - k * k * A(r)) * std::sin(k * z);
-    }
-  for (int j = 0; j <= g.ny(); ++j)
-    for (int i = 0; i < g.nx(); ++i) {
-      const double r = g.y().face[j], z = g.x().centre[i];
-      s.fy(i, j) = -eps * (-k * (-16 * r + 24 * r * r * r) - k * k * B(r)) * std::cos(k * z);
-    }
-  SteadySettings st;
-  st.cfl = 10.0;
-  st.dt_max = 0.02;  // as for the Poiseuille cases
-  // Remaining change below 1e-8 of the amplitude per unit time: far below the discretisation error.
-  st.tol = 1e-8 * eps;
-  st.max_steps = 20000;
-  const SteadyReport rep = march_to_steady(solver, s, st);
-  BOOST_TEST(rep.converged);
-  BOOST_TEST(rep.continuity < 1e-12);  // LDLT round-off, relative to eps
-  MmsError e;
-  double vz = 0, vr = 0;
-  for (int j = 0; j < g.ny(); ++j)
-    for (int i = 0; i < g.nx(); ++i) {  // x-faces 0..nx-1 (face nx is face 0)
-      const double d = s.u(i, j) - eps * A(g.y().centre[j]) * std::sin(k * g.x().face[i]);
-      e.ez += d * d * g.u_volume(i == 0 ? 1 : i, j);
-      vz += g.u_volume(i == 0 ? 1 : i, j);
-    }
-  for (int j = 1; j < g.ny(); ++j)
-    for (int i = 0; i < g.nx(); ++i) {
-      const double d = s.v(i, j) - eps * B(g.y().face[j]) * std::cos(k * g.x().centre[i]);
-      e.er += d * d * g.v_volume(i, j);
-      vr += g.v_volume(i, j);
-    }
-  e.ez = std::sqrt(e.ez / vz) / eps;
-  e.er = std::sqrt(e.er / vr) / eps;
-  BOOST_TEST_MESSAGE("axi MMS n = " << n << " q = " << q << ": L2 |u_z - exact| / eps " << e.ez << ", L2 |u_r - exact| / eps " << e.er
-                                    << ", steps " << rep.steps << ", continuity " << rep.continuity);
+verify::MmsResult run_axi_mms(int n, double q0) {
+  const verify::MmsResult e = verify::run_mms(verify::MmsGeometry::axisymmetric, n, q0);
+  BOOST_TEST(e.converged);
+  BOOST_TEST(e.continuity < 1e-12);  // LDLT round-off, relative to eps
+  BOOST_TEST_MESSAGE("axi MMS n = " << n << " q = " << e.q << ": L2 |u_z - exact| / eps " << e.e_u
+                                    << ", L2 |u_r - exact| / eps " << e.e_v << ", L2 |p - exact| / eps " << e.e_p
+                                    << ", steps " << e.steps << ", continuity " << e.continuity);
   return e;
 }
 }  // namespace
 
 void check_mms(double q0) {
-  const MmsError e8 = run_mms(8, q0), e16 = run_mms(16, q0), e32 = run_mms(32, q0);
-  const double pz1 = std::log2(e8.ez / e16.ez), pz2 = std::log2(e16.ez / e32.ez);
-  const double pr1 = std::log2(e8.er / e16.er), pr2 = std::log2(e16.er / e32.er);
+  const verify::MmsResult e8 = run_axi_mms(8, q0), e16 = run_axi_mms(16, q0), e32 = run_axi_mms(32, q0);
+  const double pz1 = std::log2(e8.e_u / e16.e_u), pz2 = std::log2(e16.e_u / e32.e_u);
+  const double pr1 = std::log2(e8.e_v / e16.e_v), pr2 = std::log2(e16.e_v / e32.e_v);
   BOOST_TEST_MESSAGE("axi MMS observed order: u_z " << pz1 << ", " << pz2 << "; u_r " << pr1 << ", " << pr2);
   BOOST_TEST(pz2 >= 1.9);  // the bar for spatial order, finest pair
   BOOST_TEST(pr2 >= 1.9);

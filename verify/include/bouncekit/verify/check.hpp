@@ -89,5 +89,7 @@ CheckResult check_ehd_convergence(const CheckContext&);
 CheckResult check_ehd_energy(const CheckContext&);
 CheckResult check_cfd_cavity_re100(const CheckContext&);
 CheckResult check_cfd_cavity_re1000(const CheckContext&);
+CheckResult check_cfd_mms_planar(const CheckContext&);
+CheckResult check_cfd_mms_axi(const CheckContext&);
 
 }  // namespace bouncekit::verify
