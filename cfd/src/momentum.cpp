@@ -294,8 +294,7 @@ void cyclic_row(const System& s, std::vector<double>& x, int j, RowBuffers& b) {
 // Alternating-direction line Gauss-Seidel with the Thomas algorithm.
 int adi(const System& s, std::vector<double>& x, int max_sweeps, double reduction) {
   const int ni = s.ni, nj = s.nj;
-  std::vector<double> c(std::size_t(std::max(ni, nj))), d(c.size());
-  RowBuffers buf(ni);
+  RowBuffers row(ni), col(nj);
   const double r0 = residual_l2(s, x);
   if (r0 == 0) {
     s.copy_columns(x);
@@ -306,23 +305,23 @@ int adi(const System& s, std::vector<double>& x, int max_sweeps, double reductio
     ++sweep;
     for (int j = 0; j < nj; ++j) {  // rows along i
       if (s.cyclic) {
-        cyclic_row(s, x, j, buf);
+        cyclic_row(s, x, j, row);
         continue;
       }
+      // The row is gathered into the buffers and solved by thomas(), as the cyclic rows are.
+      const std::size_t k0 = std::size_t(j) * ni;
       for (int i = 0; i < ni; ++i) {
-        const std::size_t k = std::size_t(j) * ni + i;
+        const std::size_t k = k0 + i;
         double rhs = s.b[k];
         if (j > 0) rhs += s.aS[k] * x[k - ni];
         if (j + 1 < nj) rhs += s.aN[k] * x[k + ni];
-        const double a = i > 0 ? s.aW[k] : 0.0;
-        const double den = s.aP[k] - (i > 0 ? a * c[i - 1] : 0.0);
-        c[i] = (i + 1 < ni ? s.aE[k] : 0.0) / den;
-        d[i] = (rhs + (i > 0 ? a * d[i - 1] : 0.0)) / den;
+        row.r[i] = rhs;
+        row.lo[i] = i > 0 ? s.aW[k] : 0.0;
+        row.up[i] = i + 1 < ni ? s.aE[k] : 0.0;
+        row.di[i] = s.aP[k];
       }
-      for (int i = ni - 1; i >= 0; --i) {
-        const std::size_t k = std::size_t(j) * ni + i;
-        x[k] = d[i] + (i + 1 < ni ? c[i] * x[k + 1] : 0.0);
-      }
+      thomas(ni, row, row.r, row.y);
+      for (int i = 0; i < ni; ++i) x[k0 + i] = row.y[i];
     }
     for (int i = 0; i < ni; ++i) {  // columns along j
       for (int j = 0; j < nj; ++j) {
@@ -330,15 +329,13 @@ int adi(const System& s, std::vector<double>& x, int max_sweeps, double reductio
         double rhs = s.b[k] + s.seam(x, k, i);
         if (i > 0) rhs += s.aW[k] * x[k - 1];
         if (i + 1 < ni) rhs += s.aE[k] * x[k + 1];
-        const double a = j > 0 ? s.aS[k] : 0.0;
-        const double den = s.aP[k] - (j > 0 ? a * c[j - 1] : 0.0);
-        c[j] = (j + 1 < nj ? s.aN[k] : 0.0) / den;
-        d[j] = (rhs + (j > 0 ? a * d[j - 1] : 0.0)) / den;
+        col.r[j] = rhs;
+        col.lo[j] = j > 0 ? s.aS[k] : 0.0;
+        col.up[j] = j + 1 < nj ? s.aN[k] : 0.0;
+        col.di[j] = s.aP[k];
       }
-      for (int j = nj - 1; j >= 0; --j) {
-        const std::size_t k = std::size_t(j) * ni + i;
-        x[k] = d[j] + (j + 1 < nj ? c[j] * x[k + ni] : 0.0);
-      }
+      thomas(nj, col, col.r, col.y);
+      for (int j = 0; j < nj; ++j) x[std::size_t(j) * ni + i] = col.y[j];
     }
     s.copy_columns(x);
     if (residual_l2(s, x) <= reduction * r0) break;
