@@ -29,6 +29,11 @@ add_subdirectory(reduced)
 add_subdirectory(cfd)
 add_subdirectory(verify)
 add_subdirectory(app)
+# Optional benchmarks (bench/README.md): need MPI and hypre, skipped otherwise.
+option(BOUNCEKIT_BENCH "Build the optional benchmarks in bench/ when their dependencies are found" ON)
+if(BOUNCEKIT_BENCH)
+  add_subdirectory(bench)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

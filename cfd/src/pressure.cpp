@@ -1,5 +1,6 @@
 #include "bouncekit/cfd/pressure.hpp"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
@@ -27,65 +28,125 @@ PoissonCoefficients poisson_coefficients(const Grid& g, const Boundary& bc, doub
 
 namespace {
 
+// The pinned p' matrix, shared by the backends: row-major cell index k = j nx + i.
+Eigen::SparseMatrix<double> assemble(const Grid& g, const PoissonCoefficients& c) {
+  const int nx = g.nx(), ny = g.ny();
+  const int n = nx * ny;
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(std::size_t(5) * n);
+  auto id = [&](int i, int j) { return j * nx + i; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int k = id(i, j);
+      if (k == 0) {  // pinned: p'(0,0) = 0
+        t.emplace_back(k, k, 1.0);
+        continue;
+      }
+      double diag = 0;
+      auto link = [&](double cf, int i2, int j2) {
+        diag += cf;
+        const int k2 = id((i2 + nx) % nx, j2);  // wraps only across a periodic seam (cf = 0 on walls)
+        if (cf != 0 && k2 != 0) t.emplace_back(k, k2, -cf);
+      };
+      link(c.cx(i, j), i - 1, j);
+      link(c.cx(i + 1, j), i + 1, j);
+      link(c.cy(i, j), i, j - 1);
+      link(c.cy(i, j + 1), i, j + 1);
+      if (!(diag > 0)) throw NumericalError("pressure: cell (" + std::to_string(i) + "," + std::to_string(j) +
+                                            ") has no open face: singular p' equation");
+      t.emplace_back(k, k, diag);
+    }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+// Copies rhs into b with the pinned row's entry zeroed.
+void load_rhs(const CellField& rhs, Eigen::VectorXd& b) {
+  for (Eigen::Index k = 0; k < b.size(); ++k) b[k] = rhs.data()[std::size_t(k)];
+  b[0] = 0.0;
+}
+
 class LdltSolver final : public PressureSolver {
  public:
   std::string name() const override { return "Eigen SimplicialLDLT"; }
   void factor(const Grid& g, const PoissonCoefficients& c) override {
-    nx_ = g.nx();
-    ny_ = g.ny();
-    const int n = nx_ * ny_;
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(std::size_t(5) * n);
-    auto id = [&](int i, int j) { return j * nx_ + i; };
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        const int k = id(i, j);
-        if (k == 0) {  // pinned: p'(0,0) = 0
-          t.emplace_back(k, k, 1.0);
-          continue;
-        }
-        double diag = 0;
-        auto link = [&](double cf, int i2, int j2) {
-          diag += cf;
-          const int k2 = id((i2 + nx_) % nx_, j2);  // wraps only across a periodic seam (cf = 0 on walls)
-          if (cf != 0 && k2 != 0) t.emplace_back(k, k2, -cf);
-        };
-        link(c.cx(i, j), i - 1, j);
-        link(c.cx(i + 1, j), i + 1, j);
-        link(c.cy(i, j), i, j - 1);
-        link(c.cy(i, j + 1), i, j + 1);
-        if (!(diag > 0)) throw NumericalError("pressure: cell (" + std::to_string(i) + "," + std::to_string(j) +
-                                              ") has no open face: singular p' equation");
-        t.emplace_back(k, k, diag);
-      }
-    Eigen::SparseMatrix<double> A(n, n);
-    A.setFromTriplets(t.begin(), t.end());
+    factored_ = false;
+    const Eigen::SparseMatrix<double> A = assemble(g, c);
     ldlt_.compute(A);
     if (ldlt_.info() != Eigen::Success) throw NumericalError("pressure: SimplicialLDLT factorisation failed");
     factored_ = true;
-    rhs_.resize(n);
+    rhs_.resize(A.rows());
   }
   void solve(const CellField& rhs, CellField& x) override {
     if (!factored_) throw NumericalError("pressure: solve before factor");
-    for (int k = 0; k < nx_ * ny_; ++k) rhs_[k] = rhs.data()[std::size_t(k)];
-    rhs_[0] = 0.0;
+    load_rhs(rhs, rhs_);
     const Eigen::VectorXd sol = ldlt_.solve(rhs_);
     if (ldlt_.info() != Eigen::Success) throw NumericalError("pressure: SimplicialLDLT solve failed");
-    for (int k = 0; k < nx_ * ny_; ++k) x.data()[std::size_t(k)] = sol[k];
+    for (Eigen::Index k = 0; k < sol.size(); ++k) x.data()[std::size_t(k)] = sol[k];
   }
 
  private:
-  int nx_ = 0, ny_ = 0;
   bool factored_ = false;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::VectorXd rhs_;
 };
 
+// Preconditioned CG from a zero initial guess (p' -> 0 as SIMPLE converges,
+// so the previous p' is no better a start than 0). Stops at
+// ||b - A x|| <= tolerance ||b|| (Eigen's criterion: the unpreconditioned
+// residual, recomputed recursively).
+class CgSolver final : public PressureSolver {
+ public:
+  explicit CgSolver(PressureSolverOptions o) : opt_(o) {
+    if (!(opt_.tolerance > 0 && opt_.tolerance < 1)) throw InputError("pressure: cg tolerance must be in (0, 1)");
+    if (opt_.max_iterations < 0) throw InputError("pressure: cg max_iterations must be >= 0");
+  }
+  std::string name() const override { return "Eigen ConjugateGradient + IncompleteCholesky"; }
+  void factor(const Grid& g, const PoissonCoefficients& c) override {
+    factored_ = false;
+    A_ = assemble(g, c);
+    cg_.setTolerance(opt_.tolerance);
+    // Default cap: 2n, Eigen's own default, for a system with n unknowns.
+    cg_.setMaxIterations(opt_.max_iterations > 0 ? opt_.max_iterations : int(2 * A_.rows()));
+    cg_.compute(A_);
+    if (cg_.info() != Eigen::Success)
+      throw NumericalError("pressure: IncompleteCholesky preconditioner failed (" + std::to_string(g.nx()) + "x" +
+                           std::to_string(g.ny()) + " cells)");
+    factored_ = true;
+    rhs_.resize(A_.rows());
+  }
+  void solve(const CellField& rhs, CellField& x) override {
+    if (!factored_) throw NumericalError("pressure: solve before factor");
+    load_rhs(rhs, rhs_);
+    const Eigen::VectorXd sol = cg_.solve(rhs_);
+    if (cg_.info() != Eigen::Success || !std::isfinite(cg_.error()))
+      throw NumericalError("pressure: ConjugateGradient did not converge: relative residual " +
+                           std::to_string(cg_.error()) + " after " + std::to_string(cg_.iterations()) +
+                           " iterations (tolerance " + std::to_string(opt_.tolerance) + ", " +
+                           std::to_string(A_.rows()) + " unknowns)");
+    last_iterations_ = int(cg_.iterations());
+    for (Eigen::Index k = 0; k < sol.size(); ++k) x.data()[std::size_t(k)] = sol[k];
+  }
+  int last_iterations() const override { return last_iterations_; }
+
+ private:
+  PressureSolverOptions opt_;
+  bool factored_ = false;
+  int last_iterations_ = 0;
+  Eigen::SparseMatrix<double> A_;  // CG keeps a reference to it
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                           Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>
+      cg_;
+  Eigen::VectorXd rhs_;
+};
+
 }  // namespace
 
-std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& backend) {
+std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& backend, const PressureSolverOptions& options) {
   if (backend == "ldlt") return std::make_unique<LdltSolver>();
-  throw InputError("pressure: unknown backend '" + backend + "' (known: ldlt)");
+  if (backend == "cg") return std::make_unique<CgSolver>(options);
+  throw InputError("pressure: unknown backend '" + backend + "' (known: ldlt, cg)");
 }
 
 CellField mass_imbalance(const Grid& g, const XFaceField& u, const YFaceField& v) {

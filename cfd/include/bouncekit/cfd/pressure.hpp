@@ -43,9 +43,18 @@ class PressureSolver {
   // Builds and factors sum_f c_f (x_P - x_nb) = rhs_P (pinned at cell (0,0)).
   virtual void factor(const Grid& g, const PoissonCoefficients& c) = 0;
   virtual void solve(const CellField& rhs, CellField& x) = 0;  // NumericalError if not factored or failed
+  // Iterations of the last solve (0 for a direct solver).
+  virtual int last_iterations() const { return 0; }
 };
-// Backends: "ldlt" (Eigen SimplicialLDLT).
-std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& backend);
+// Options of the iterative backend ("cg"); "ldlt" ignores them.
+struct PressureSolverOptions {
+  double tolerance = 1e-10;  // stop at ||b - A x|| <= tolerance ||b||
+  int max_iterations = 0;    // 0: 2 n (n unknowns); NumericalError when reached
+};
+// Backends: "ldlt" (Eigen SimplicialLDLT, the default) and "cg" (Eigen
+// ConjugateGradient + IncompleteCholesky); InputError for any other name.
+std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& backend,
+                                                     const PressureSolverOptions& options = {});
 
 // Net outward volume flux of every cell (m^3/s per radian in axisymmetric runs).
 CellField mass_imbalance(const Grid& g, const XFaceField& u, const YFaceField& v);
