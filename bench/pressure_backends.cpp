@@ -4,9 +4,9 @@
 //
 // Backends measured:
 //   ldlt          the library's "ldlt" (Eigen SimplicialLDLT), the reference
-//   cg            the library's "cg" (Eigen CG + IncompleteCholesky, AMD ordering)
-//   cg-ic-nat     Eigen CG + IncompleteCholesky, natural ordering (bench only)
-//   cg-jacobi     Eigen CG + diagonal (Jacobi) preconditioner (bench only)
+//   cg            the library's "cg" (Eigen CG + Jacobi preconditioner)
+//   cg-ic         Eigen CG + IncompleteCholesky, natural ordering (bench only)
+//   cg-ic-amd     Eigen CG + IncompleteCholesky, AMD ordering: Eigen's default (bench only)
 //   pfmg          hypre Struct PCG preconditioned by one PFMG V-cycle (bench only;
 //                 needs MPI, run as a singleton: no mpirun)
 // For each: setup time (assembly + factorisation / preconditioner setup),
@@ -283,9 +283,10 @@ struct PfmgBackend final : Backend {
 
 std::unique_ptr<Backend> make_backend(const std::string& name, double tol) {
   if (name == "ldlt" || name == "cg") return std::make_unique<LibraryBackend>(name, tol);
-  if (name == "cg-ic-nat")
+  if (name == "cg-ic")
     return std::make_unique<EigenCgBackend<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>>(tol);
-  if (name == "cg-jacobi") return std::make_unique<EigenCgBackend<Eigen::DiagonalPreconditioner<double>>>(tol);
+  if (name == "cg-ic-amd")
+    return std::make_unique<EigenCgBackend<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>>(tol);
   if (name == "pfmg") return std::make_unique<PfmgBackend>(tol);
   throw bouncekit::InputError("bench: unknown backend '" + name + "'");
 }
@@ -324,11 +325,11 @@ int main(int argc, char** argv) {
   std::string json_path;
   int repeats = 5;
   double tol = 1e-10;
-  std::vector<std::string> backends{"ldlt", "cg", "cg-ic-nat", "cg-jacobi", "pfmg"};
+  std::vector<std::string> backends{"ldlt", "cg", "cg-ic", "cg-ic-amd", "pfmg"};
   app.add_option("--json", json_path, "write the results to this JSON file");
   app.add_option("--repeats", repeats, "solves per backend and grid (median reported)")->check(CLI::PositiveNumber);
   app.add_option("--tol", tol, "relative residual of the iterative solvers");
-  app.add_option("--backends", backends, "subset of: ldlt cg cg-ic-nat cg-jacobi pfmg");
+  app.add_option("--backends", backends, "subset of: ldlt cg cg-ic cg-ic-amd pfmg");
   CLI11_PARSE(app, argc, argv);
 
   MPI_Init(&argc, &argv);

@@ -53,6 +53,7 @@ bouncekit_test(unit.cfd_vtk SOURCE unit/test_cfd_vtk.cpp LABELS unit LIBS bounce
 bouncekit_test(unit.cfd_time_order SOURCE unit/test_cfd_time_order.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_case SOURCE unit/test_cfd_case.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_case_grid SOURCE unit/test_cfd_case_grid.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
+bouncekit_test(unit.cfd_pressure SOURCE unit/test_cfd_pressure.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.volume_fraction SOURCE unit/test_volume_fraction.cpp LABELS unit
                LIBS bouncekit_cfd bouncekit_core GSL::gsl)
 bouncekit_test(unit.cfd_cavity SOURCE unit/test_cfd_cavity.cpp LABELS unit LIBS bouncekit_verify bouncekit_cfd bouncekit_core TIMEOUT 120)

@@ -102,7 +102,7 @@ class CgSolver final : public PressureSolver {
     if (!(opt_.tolerance > 0 && opt_.tolerance < 1)) throw InputError("pressure: cg tolerance must be in (0, 1)");
     if (opt_.max_iterations < 0) throw InputError("pressure: cg max_iterations must be >= 0");
   }
-  std::string name() const override { return "Eigen ConjugateGradient + IncompleteCholesky"; }
+  std::string name() const override { return "Eigen ConjugateGradient + Jacobi"; }
   void factor(const Grid& g, const PoissonCoefficients& c) override {
     factored_ = false;
     A_ = assemble(g, c);
@@ -111,7 +111,7 @@ class CgSolver final : public PressureSolver {
     cg_.setMaxIterations(opt_.max_iterations > 0 ? opt_.max_iterations : int(2 * A_.rows()));
     cg_.compute(A_);
     if (cg_.info() != Eigen::Success)
-      throw NumericalError("pressure: IncompleteCholesky preconditioner failed (" + std::to_string(g.nx()) + "x" +
+      throw NumericalError("pressure: CG preconditioner setup failed (" + std::to_string(g.nx()) + "x" +
                            std::to_string(g.ny()) + " cells)");
     factored_ = true;
     rhs_.resize(A_.rows());
@@ -135,8 +135,11 @@ class CgSolver final : public PressureSolver {
   bool factored_ = false;
   int last_iterations_ = 0;
   Eigen::SparseMatrix<double> A_;  // CG keeps a reference to it
+  // Jacobi, not IncompleteCholesky: on the bench grids (bench/README.md) IC
+  // with natural ordering needs 2.5-4.5x fewer iterations but each costs more,
+  // and was as fast or slower; IC with Eigen's default AMD ordering was 3-6x slower.
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                           Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>
+                           Eigen::DiagonalPreconditioner<double>>
       cg_;
   Eigen::VectorXd rhs_;
 };

@@ -52,7 +52,7 @@ struct PressureSolverOptions {
   int max_iterations = 0;    // 0: 2 n (n unknowns); NumericalError when reached
 };
 // Backends: "ldlt" (Eigen SimplicialLDLT, the default) and "cg" (Eigen
-// ConjugateGradient + IncompleteCholesky); InputError for any other name.
+// ConjugateGradient + Jacobi preconditioner); InputError for any other name.
 std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& backend,
                                                      const PressureSolverOptions& options = {});
 
