@@ -15,6 +15,29 @@
 // to a constant. Cell (0, 0) is pinned (p' = 0: its row and column replaced by
 // the identity, keeping the matrix symmetric positive definite); the mass
 // imbalance over a closed domain sums to zero, so nothing is lost.
+//
+// Backend choice, by measurement (bench/bench_pressure, bench/README.md; this
+// 2-core machine, shared with other jobs, so times vary by up to 2-3x between
+// runs; iterative solvers to ||b - A x|| <= 1e-10 ||b||, median of 5 solves):
+//
+//   grid (cells)                 ldlt factor/solve   cg (Jacobi)  cg (IC)  pfmg setup/solve
+//   paper §5.1 100x570 (57000)     141-427 / 4.6-5.3 ms   0.72 s     0.81 s    3 / 88-109 ms
+//   stretched 300x300 (90000)      252-374 / 8.2 ms       1.0-1.6 s  1.9 s     4 / 241-284 ms
+//   uniform 128x128 (16384)         16 / 0.8 ms           0.09-0.10 s 0.13 s   1 / 5 ms
+//   axisymmetric 200x104 (20800)    22-31 / 1.1-1.5 ms    0.15-0.19 s 0.15 s   1 / 17-20 ms
+//
+// (cg IC: IncompleteCholesky, natural ordering; with Eigen's default AMD
+// ordering it was 3-6x slower still.) All agree with ldlt to <= 1.5e-10
+// relative (max norm); ldlt's residual is 1e-13-4e-12 relative, round-off.
+// Decision: "ldlt", factored once per run, stays the default. Its factor
+// costs what 2-50 pfmg solves or under one cg solve cost, and each of the
+// thousands of solves of a run is then 10-50x faster than hypre PCG+PFMG
+// and 100-200x faster than cg. "cg" (CG + Jacobi: with natural-ordering IC it
+// needs 2.5-4.5x fewer iterations but was as fast or slower) is kept as a
+// cross-check and for matrices too large to factor; it starts from zero,
+// since p' -> 0 as SIMPLE converges and the previous p' is no better a guess.
+// hypre is measured only (bench/, needs MPI): it would pay only if the p'
+// matrix changed every iteration, which the constant rho_f rules out.
 #include <memory>
 #include <string>
 
