@@ -11,6 +11,7 @@ add_library(bouncekit_cfd
   src/boundary.cpp
   src/momentum.cpp
   src/pressure.cpp
+  src/particles.cpp
   src/simple.cpp
   src/steady.cpp
   src/probe.cpp

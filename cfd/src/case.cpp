@@ -85,7 +85,8 @@ CfdCase load_case(const std::filesystem::path& file) {
     if (b.kind == BcKind::wall && b.normal != 0.0)
       throw InputError(s.where("normal") + ": a wall does not move normally (give 0 or leave it out)");
     {  // Boundary::validate decides what runs; checked per side so the message names the line
-      Boundary one;
+      Boundary one;  // the other sides as the geometry requires, so only this side is judged
+      if (c.grid.geometry() == Geometry::axisymmetric) one[Side::south].kind = BcKind::symmetry_axis;
       one.side[std::size_t(k)] = b;
       try {
         one.validate(c.grid);
@@ -141,7 +142,8 @@ CfdCase load_case(const std::filesystem::path& file) {
     ss.momentum.sweep_reduction = s->real("sweep_reduction", 1e-12, 1.0, ss.momentum.sweep_reduction);
     ss.tol_mass = s->real("tol_mass", 1e-300, 1.0, ss.tol_mass);
     ss.tol_velocity = s->real("tol_velocity", 1e-300, 1.0, ss.tol_velocity);
-    ss.simplec = s->boolean("simplec", ss.simplec);  // SIMPLEC velocity correction (diffusion-dominated runs)
+    ss.simplec = s->boolean("simplec", ss.simplec);
+    ss.momentum.theta = s->real("theta", 0.5, 1.0, ss.momentum.theta);  // 1: backward Euler (steady runs)  // SIMPLEC velocity correction (diffusion-dominated runs)
     c.u_ref = s->real("u_ref", 1e-300, 1e30, u_bc > 0 ? u_bc : 1.0);
     s->reject_unknown_keys();
   } else {
@@ -157,6 +159,7 @@ CfdCase load_case(const std::filesystem::path& file) {
   P.emplace_back("simple.tol_velocity", exact(c.simple.tol_velocity));
   P.emplace_back("simple.u_ref", exact(c.u_ref));
   P.emplace_back("simple.simplec", c.simple.simplec ? "true" : "false");
+  P.emplace_back("simple.theta", exact(c.simple.momentum.theta));
 
   if (auto o = root.optional_table("output")) {
     c.every_timeseries = long(o->integer("timeseries", 1, 1'000'000'000, 1));
@@ -175,6 +178,51 @@ CfdCase load_case(const std::filesystem::path& file) {
   }
   P.emplace_back(std::string("gravity.") + c.grid.name1(), exact(c.gravity1));
   P.emplace_back(std::string("gravity.") + c.grid.name2(), exact(c.gravity2));
+  {
+    int n = 0;
+    for (TomlReader t : root.tables("particle")) {
+      ++n;
+      ParticleSpec sp;
+      const std::string a1 = c.grid.name1(), a2 = c.grid.name2();
+      const bool axi = c.grid.geometry() == Geometry::axisymmetric;
+      const double L = std::max(c.grid.x().hi() - c.grid.x().lo(), c.grid.y().hi() - c.grid.y().lo());
+      sp.radius = t.real("radius", 1e-300, L);
+      sp.density = t.real("density", 1e-30, 1e30);
+      sp.c1 = t.real(a1, c.grid.x().lo(), c.grid.x().hi());
+      sp.c2 = axi ? t.real(a2, 0.0, 0.0, 0.0) : t.real(a2, c.grid.y().lo(), c.grid.y().hi());
+      const std::string motion = t.choice("motion", {"free", "prescribed"}, std::string("free"));
+      sp.motion = motion == "free" ? Motion::free : Motion::prescribed;
+      sp.u1 = t.real("u", -1e30, 1e30, 0.0);
+      sp.u2 = axi ? t.real("v", 0.0, 0.0, 0.0) : t.real("v", -1e30, 1e30, 0.0);
+      sp.omega = axi ? t.real("omega", 0.0, 0.0, 0.0) : t.real("omega", -1e30, 1e30, 0.0);
+      sp.moves = t.boolean("moves", true);
+      t.reject_unknown_keys();
+      const double lo2 = axi ? -kInf : c.grid.y().lo();
+      if (sp.c1 - sp.radius < c.grid.x().lo() || sp.c1 + sp.radius > c.grid.x().hi() || sp.c2 - sp.radius < lo2 ||
+          sp.c2 + sp.radius > c.grid.y().hi())
+        throw InputError(t.where("radius") + ": the particle must lie inside the domain");
+      const std::string pre = "particle" + std::to_string(n) + ".";
+      P.emplace_back(pre + "radius", exact(sp.radius));
+      P.emplace_back(pre + "density", exact(sp.density));
+      P.emplace_back(pre + a1, exact(sp.c1));
+      P.emplace_back(pre + a2, exact(sp.c2));
+      P.emplace_back(pre + "motion", motion);
+      P.emplace_back(pre + "u", exact(sp.u1));
+      P.emplace_back(pre + "v", exact(sp.u2));
+      P.emplace_back(pre + "omega", exact(sp.omega));
+      P.emplace_back(pre + "moves", sp.moves ? "true" : "false");
+      c.particles.push_back(sp);
+    }
+  }
+  if (auto d = root.optional_table("dlm")) {
+    c.simple.rigidity.relaxation = d->real("relaxation", 1e-3, 1.999, c.simple.rigidity.relaxation);
+    c.simple.rigidity.tol = d->real("tol", 1e-300, 1.0, c.simple.rigidity.tol);
+    d->reject_unknown_keys();
+  }
+  if (!c.particles.empty()) {
+    P.emplace_back("dlm.relaxation", exact(c.simple.rigidity.relaxation));
+    P.emplace_back("dlm.tol", exact(c.simple.rigidity.tol));
+  }
   root.reject_unknown_keys();
 
   std::string canon;

@@ -345,8 +345,8 @@ int adi(const System& s, std::vector<double>& x, int max_sweeps, double reductio
 
 // Fills row k of the system from the faces of an interior node.
 inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, double vol, double dt, double ex,
-                     double dp_area, double force, double alpha, double x_cur) {
-  double aP = rho * vol / dt + 0.5 * f.sink;
+                     double dp_area, double force, double alpha, double x_cur, double theta) {
+  double aP = rho * vol / dt + theta * f.sink;
   double b = ex + dp_area + force * vol;
   double* anb[4] = {&sys.aW[k], &sys.aE[k], &sys.aS[k], &sys.aN[k]};
   double* wrap[4] = {&sys.wW[k], &sys.wE[k], nullptr, nullptr};
@@ -354,14 +354,14 @@ inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, do
     const Face& x = f.f[q];
     if (x.wrap) {
       *anb[q] = 0.0;
-      *wrap[q] = 0.5 * (x.D + rho * std::max(-x.F, 0.0));
-      aP += 0.5 * (x.D + rho * std::max(x.F, 0.0));
-      b -= 0.5 * rho * x.F * x.dq;
+      *wrap[q] = theta * (x.D + rho * std::max(-x.F, 0.0));
+      aP += theta * (x.D + rho * std::max(x.F, 0.0));
+      b -= theta * rho * x.F * x.dq;
       continue;
     }
-    aP += 0.5 * (x.D + rho * std::max(x.F, 0.0));
-    const double a = 0.5 * (x.D + rho * std::max(-x.F, 0.0));
-    b -= 0.5 * rho * x.F * x.dq;  // deferred correction: QUICK - upwind, from the latest iterate
+    aP += theta * (x.D + rho * std::max(x.F, 0.0));
+    const double a = theta * (x.D + rho * std::max(-x.F, 0.0));
+    b -= theta * rho * x.F * x.dq;  // deferred correction: QUICK - upwind, from the latest iterate
     if (x.fixed) {
       b += a * x.nb;
       *anb[q] = 0.0;
@@ -376,7 +376,8 @@ inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, do
 
 }  // namespace
 
-MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt) {
+MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt,
+                               double theta) {
   MomentumExplicit ex{XFaceField(g), YFaceField(g)};
   const int nx = g.nx(), ny = g.ny();
   const int i0 = bc.periodic1() ? 0 : 1;
@@ -384,13 +385,13 @@ MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material
     for (int i = i0; i < nx; ++i) {
       const double rho = m.rho_u(i, j);
       const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
-      ex.ru(i, j) = rho * u_vol(g, bc, i, j) / dt * s.u(i, j) + 0.5 * apply_L(f, s.u(i, j), rho);
+      ex.ru(i, j) = rho * u_vol(g, bc, i, j) / dt * s.u(i, j) + (1 - theta) * apply_L(f, s.u(i, j), rho);
     }
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const double rho = m.rho_v(i, j);
       const Faces4 f = v_faces(g, bc, m.mu, s.u, s.v, i, j);
-      ex.rv(i, j) = rho * g.v_volume(i, j) / dt * s.v(i, j) + 0.5 * apply_L(f, s.v(i, j), rho);
+      ex.rv(i, j) = rho * g.v_volume(i, j) / dt * s.v(i, j) + (1 - theta) * apply_L(f, s.v(i, j), rho);
     }
   return ex;
 }
@@ -415,8 +416,8 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
       const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
       const int iw = per && i == 0 ? nx - 1 : i - 1;
       fill_row(su, k, f, m.rho_u(i, j), u_vol(g, bc, i, j), dt, ex.ru(i, j),
-               (s.p(iw, j) - s.p(i, j)) * g.xface_area(j), s.fx(i, j) + m.rho_u(i, j) * m.gravity1, set.alpha_u,
-               s.u(i, j));
+               (s.p(iw, j) - s.p(i, j)) * g.xface_area(j), s.fx(i, j) + (m.rho_u(i, j) - m.rho_ref) * m.gravity1, set.alpha_u,
+               s.u(i, j), set.theta);
       res.ap_u(i, j) = su.aP[k];
       res.nb_u(i, j) = su.aW[k] + su.aE[k] + su.aS[k] + su.aN[k] + su.wW[k] + su.wE[k];
     }
@@ -436,7 +437,7 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
       const double dp = s.p(i, j - 1) - s.p(i, j);
       const double fp = axi ? dp / g.y().centre_gap(j) * g.v_volume(i, j) : dp * g.yface_area(i, j);
       fill_row(sv, k, f, m.rho_v(i, j), g.v_volume(i, j), dt, ex.rv(i, j), fp,
-               s.fy(i, j) + m.rho_v(i, j) * m.gravity2, set.alpha_u, s.v(i, j));
+               s.fy(i, j) + (m.rho_v(i, j) - m.rho_ref) * m.gravity2, set.alpha_u, s.v(i, j), set.theta);
       res.ap_v(i, j) = sv.aP[k];
       res.nb_v(i, j) = sv.aW[k] + sv.aE[k] + sv.aS[k] + sv.aN[k] + sv.wW[k] + sv.wE[k];
     }

@@ -69,11 +69,24 @@ namespace {
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// A particle's dynamic state in a checkpoint.
+constexpr std::size_t kParticleFields = 13;
+void pack(const ParticleState& p, double* a) {
+  const double v[kParticleFields] = {p.c1, p.c2, p.angle, p.u1, p.u2, p.omega, p.f1, p.f2,
+                                     p.torque, p.hold1, p.hold2, p.hold_torque, p.gap};
+  std::copy(v, v + kParticleFields, a);
+}
+void unpack(const double* a, ParticleState& p) {
+  double* v[kParticleFields] = {&p.c1, &p.c2, &p.angle, &p.u1, &p.u2, &p.omega, &p.f1, &p.f2,
+                                &p.torque, &p.hold1, &p.hold2, &p.hold_torque, &p.gap};
+  for (std::size_t n = 0; n < kParticleFields; ++n) *v[n] = a[n];
+}
+
 // Accumulated over the whole run (kept in the checkpoint, so a resumed run's summary covers it all).
 struct Totals {
   long outer = 0, unconverged = 0;
   double max_continuity = 0, continuity = 0, rate = 0, last_dt = 0;
-  double s_momentum = 0, s_pressure = 0, s_io = 0, s_step = 0;
+  double s_momentum = 0, s_pressure = 0, s_rigidity = 0, s_io = 0, s_step = 0;
   bool converged = false;
 };
 
@@ -119,10 +132,26 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   Material mat(g, c.density, c.viscosity);
   mat.gravity1 = c.gravity1;  // the rho g body force of eq 2.14; fx, fy stay for the rigidity force
   mat.gravity2 = c.gravity2;
-  SimpleSolver solver(g, c.boundary, mat, c.simple, c.u_ref);
+  SimpleSolver solver(g, c.boundary, mat, c.simple, c.u_ref, c.particles);
   FlowState s(g);
+  solver.particles().impose_rigid_velocity(g, s);  // the particles start rigid at their initial velocity
 
-  TimeSeries ts({"t", "dt", "outer", "mass_residual", "continuity", "max_du_dt"});
+  TimeSeries ts({"t", "dt", "outer", "mass_residual", "continuity", "max_du_dt", "rigidity"});
+  const std::size_t np = c.particles.size();
+  {
+    std::vector<std::string> pk;
+    const std::string a1 = g.name1(), a2 = g.name2();
+    const std::vector<std::string> q = {a1, a2, "u", "v", "omega", "f" + a1, "f" + a2, "torque", "gap"};
+    for (std::size_t k = 1; k <= np; ++k)
+      for (const std::string& n : q) {
+        std::string name = "p";  // appended piecewise: GCC 12 warns on a chain of operator+ (PR 105329)
+        name += std::to_string(k);
+        name += '_';
+        name += n;
+        pk.push_back(name);
+      }
+    ts.add_columns(pk);
+  }
   VtkSeries vtk(opt.out, "fields");
   Totals tot;
   long resumed_from = -1;
@@ -140,6 +169,15 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     s.u.data() = u;
     s.v.data() = v;
     s.p.data() = p;
+    s.fx.data() = k.array("fx");
+    s.fy.data() = k.array("fy");
+    if (np > 0) {
+      const auto& a = k.array("particles");
+      if (a.size() != np * kParticleFields) throw InputError(ckpt_file.string() + ": particle state of the wrong size");
+      std::vector<ParticleState> ps(solver.particles().particles());
+      for (std::size_t q = 0; q < np; ++q) unpack(a.data() + q * kParticleFields, ps[q]);
+      solver.restore_particles(ps);
+    }
     s.t = k.real("t");
     s.step = long(k.integer("step"));
     tot.last_dt = k.real("dt");
@@ -151,6 +189,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     tot.converged = k.integer("converged") != 0;
     tot.s_momentum = k.real("seconds_momentum");
     tot.s_pressure = k.real("seconds_pressure");
+    tot.s_rigidity = k.real("seconds_rigidity");
     tot.s_io = k.real("seconds_io");
     tot.s_step = k.real("seconds_step");
     ts.restore(k.array("timeseries"));
@@ -174,7 +213,10 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     comments.push_back(line);
   }
   comments.push_back("columns: t, dt, SIMPLE outer iterations, mass residual of the last predictor, continuity "
-                     "residual after the step (both relative to u_ref), max |u^{n+1}-u^n|/dt");
+                     "residual after the step (both relative to u_ref), max |u^{n+1}-u^n|/dt, rigidity residual "
+                     "max phi|u-u_P|/u_ref; per particle k: centre, velocity, omega, hydrodynamic force without "
+                     "the hydrostatic buoyancy, torque, gap to the nearest wall or particle (whole body in "
+                     "axisymmetric runs)");
 
   const double h = std::min(g.x().min_width(), g.y().min_width());
   double u_bc = 0;
@@ -190,6 +232,13 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     k.set("u", s.u.data());
     k.set("v", s.v.data());
     k.set("p", s.p.data());
+    k.set("fx", s.fx.data());  // F* of the next step: needed for a bit-identical resume
+    k.set("fy", s.fy.data());
+    if (np > 0) {
+      std::vector<double> a(np * kParticleFields);
+      for (std::size_t q = 0; q < np; ++q) pack(solver.particles().particles()[q], a.data() + q * kParticleFields);
+      k.set("particles", a);
+    }
     k.set("t", s.t);
     k.set("step", std::int64_t(s.step));
     k.set("dt", tot.last_dt);
@@ -201,6 +250,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     k.set("converged", std::int64_t(tot.converged));
     k.set("seconds_momentum", tot.s_momentum);
     k.set("seconds_pressure", tot.s_pressure);
+    k.set("seconds_rigidity", tot.s_rigidity);
     k.set("seconds_io", tot.s_io);
     k.set("seconds_step", tot.s_step);
     k.set("timeseries", ts.data());
@@ -222,6 +272,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     f.u = &s.u;
     f.v = &s.v;
     f.p = &s.p;
+    if (np > 0) f.extra.emplace_back("phi", &solver.particles().cell_fraction());
     vtk.write(g, f, s.t, version_string());
     tot.s_io += since(t0);
   };
@@ -259,12 +310,20 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     j["timings_s"] = {{"momentum", tot.s_momentum},
                       {"pressure", tot.s_pressure},
                       {"pressure_factorisation", solver.seconds_factor()},
+                      {"rigidity", tot.s_rigidity},
                       {"steps_total", tot.s_step},
                       {"io", tot.s_io},
                       {"this_invocation_wall", since(t_run)}};
     j["us_per_cell_per_outer_iteration"] =
         tot.outer > 0 ? 1e6 * tot.s_step / (double(g.cells()) * double(tot.outer)) : 0.0;
     j["vtk_frames"] = vtk.frames().size();
+    nlohmann::json parts = nlohmann::json::array();
+    for (const ParticleState& q : solver.particles().particles())
+      parts.push_back({{g.name1(), q.c1}, {g.name2(), q.c2}, {"u", q.u1}, {"v", q.u2}, {"omega", q.omega},
+                       {std::string("f") + g.name1(), q.f1}, {std::string("f") + g.name2(), q.f2},
+                       {"torque", q.torque}, {"gap", q.gap}, {"mass", q.mass}, {"radius", q.spec.radius},
+                       {"motion", to_string(q.spec.motion)}});
+    j["particles"] = parts;
     write_file_atomic(opt.out / "summary.json", j.dump(2) + "\n");
   };
 
@@ -312,6 +371,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     tot.s_step += since(t0);
     tot.s_momentum += sr.seconds_momentum;
     tot.s_pressure += sr.seconds_pressure;
+    tot.s_rigidity += sr.seconds_rigidity;
     tot.outer += sr.outer;
     if (!sr.converged) ++tot.unconverged;
     tot.continuity = sr.continuity;
@@ -319,7 +379,9 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     tot.rate = sr.max_du / dt;
     tot.last_dt = dt;
     if (c.steady && s.step > 1 && tot.rate < c.tol) tot.converged = true;
-    const std::vector<double> row{s.t, dt, double(sr.outer), sr.mass_residual, sr.continuity, tot.rate};
+    std::vector<double> row{s.t, dt, double(sr.outer), sr.mass_residual, sr.continuity, tot.rate, sr.rigidity};
+    for (const ParticleState& q : solver.particles().particles())
+      row.insert(row.end(), {q.c1, q.c2, q.u1, q.u2, q.omega, q.f1, q.f2, q.torque, q.gap});
     if (s.step % c.every_timeseries == 0) ts.add_row(row);
     last_row = row;
     if (c.every_vtk > 0 && s.step % c.every_vtk == 0) write_frame();

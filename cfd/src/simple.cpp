@@ -27,15 +27,23 @@ void SimpleSettings::validate() const {
   if (!(tol_mass > 0) || !(tol_velocity > 0)) throw InputError("simple: tolerances must be > 0");
   if (!(momentum.sweep_reduction > 0 && momentum.sweep_reduction < 1))
     throw InputError("simple: sweep_reduction must be in (0, 1)");
+  if (!(momentum.theta >= 0.5 && momentum.theta <= 1)) throw InputError("simple: theta must be in [0.5, 1]");
+  rigidity.validate();
 }
 
-SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings set, double u_ref)
+SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings set, double u_ref,
+                           std::vector<ParticleSpec> particles)
     : grid_(std::move(grid)), bc_(bc), mat_(std::move(mat)), set_(set), u_ref_(u_ref) {
   set_.validate();
   bc_.validate(grid_);
   if (!(u_ref_ > 0)) throw InputError("simple: the reference velocity must be > 0");
   if (mat_.rho_u.ni() != grid_.nx() + 1 || mat_.rho_v.nj() != grid_.ny() + 1)
     throw InputError("simple: the material fields do not match the grid");
+  if (!particles.empty()) {
+    particles_ = ParticleSystem(grid_, bc_, mat_.rho_f, std::move(particles), set_.rigidity);
+    mat_.rho_ref = mat_.rho_f;
+    particles_.fill_density(grid_, mat_);
+  }
   const auto t0 = Clock::now();
   pc_ = poisson_coefficients(grid_, bc_, mat_.rho_f);
   solver_ = make_pressure_solver(set_.pressure_backend);
@@ -63,6 +71,11 @@ double correction_scale(const Grid& g, const Material& mat, const MomentumResult
 }
 }  // namespace
 
+void SimpleSolver::restore_particles(const std::vector<ParticleState>& states) {
+  particles_.restore(grid_, states);
+  particles_.fill_density(grid_, mat_);
+}
+
 StepReport SimpleSolver::step(FlowState& s, double dt) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t) + ": bad dt " + fmt_g(dt));
@@ -71,8 +84,9 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
   const XFaceField u0 = s.u;
   const YFaceField v0 = s.v;
   auto t0 = Clock::now();
-  const MomentumExplicit ex = explicit_part(grid_, bc_, mat_, s, dt);
+  const MomentumExplicit ex = explicit_part(grid_, bc_, mat_, s, dt, set_.momentum.theta);
   rep.seconds_momentum += since(t0);
+  particles_.begin_step();
   for (int k = 1; k <= set_.max_outer; ++k) {
     const XFaceField uk = s.u;
     const YFaceField vk = s.v;
@@ -83,6 +97,11 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
     t0 = Clock::now();
     const PressureCorrection pc = correct_pressure(grid_, pc_, *solver_, tau, set_.alpha_p, u_ref_, s);
     rep.seconds_pressure += since(t0);
+    if (!particles_.empty()) {
+      t0 = Clock::now();
+      rep.rigidity = particles_.rigidify(grid_, mr, mat_, u_ref_, s);
+      rep.seconds_rigidity += since(t0);
+    }
     rep.outer = k;
     rep.mass_residual = pc.mass_residual;
     rep.velocity_change = std::max(max_abs_diff(s.u, uk), max_abs_diff(s.v, vk)) / u_ref_;
@@ -90,7 +109,8 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
       throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t + dt) +
                            ": the velocity diverged (outer iteration " + std::to_string(k) +
                            ", change " + fmt_g(rep.velocity_change) + " U_ref)");
-    if (rep.mass_residual < set_.tol_mass && rep.velocity_change < set_.tol_velocity) {
+    if (rep.mass_residual < set_.tol_mass && rep.velocity_change < set_.tol_velocity &&
+        rep.rigidity < set_.rigidity.tol) {
       rep.converged = true;
       break;
     }
@@ -101,6 +121,12 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
     if (!std::isfinite(x))
       throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t + dt) +
                            ": NaN in the pressure");
+  if (!particles_.empty()) {  // update: the particles move, the density follows
+    t0 = Clock::now();
+    particles_.end_step(grid_, mat_, s, dt, s.t + dt);
+    particles_.fill_density(grid_, mat_);
+    rep.seconds_rigidity += since(t0);
+  }
   s.t += dt;
   ++s.step;
   return rep;

@@ -65,7 +65,7 @@ BOOST_AUTO_TEST_CASE(tiny_run_writes_every_output) {
   const fs::path out = dir / "out";
   const auto rows = data_lines(out / "timeseries.csv");
   BOOST_REQUIRE_EQUAL(rows.size(), 31u);  // header + 30 steps
-  BOOST_TEST(rows[0] == "t,dt,outer,mass_residual,continuity,max_du_dt");
+  BOOST_TEST(rows[0] == "t,dt,outer,mass_residual,continuity,max_du_dt,rigidity");
   BOOST_TEST(read_text(out / "timeseries.csv").find("# bouncekit ") == 0u);  // the code version first
   const auto j = nlohmann::json::parse(read_text(out / "summary.json"));
   BOOST_TEST(j["steps"].get<long>() == 30);

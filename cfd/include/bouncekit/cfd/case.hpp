@@ -13,6 +13,11 @@
 //   [simple]  alpha_u, alpha_p, max_outer, max_sweeps, sweep_reduction, tol_mass, tol_velocity, u_ref (all optional)
 //   [output]  timeseries = 1, vtk = 0, checkpoint = 0   (intervals in steps; 0 = never)
 //   [gravity] x = 0.0, y = -981.0   (optional; axis names as the grid's: x, y or z, r)
+//   [[particle]]                    (any number; a disc in planar runs, a sphere on the axis in axisymmetric ones)
+//             radius = 0.125, density = 1.25, x = 1.0, y = 4.0     (centre; z = .., r = 0 when axisymmetric)
+//             motion = "free" | "prescribed", u = 0, v = 0, omega = 0   (initial or prescribed velocity)
+//             moves = true                                       (false: the position is frozen)
+//   [dlm]     relaxation = 1.0, tol = 1e-6   (the rigidity iteration, particles.hpp; optional)
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -22,6 +27,7 @@
 
 #include "bouncekit/cfd/boundary.hpp"
 #include "bouncekit/cfd/grid.hpp"
+#include "bouncekit/cfd/particles.hpp"
 #include "bouncekit/cfd/simple.hpp"
 
 namespace bouncekit::cfd {
@@ -44,6 +50,7 @@ struct CfdCase {
   // [output], intervals in steps, 0 = never
   long every_timeseries = 1, every_vtk = 0, every_checkpoint = 0;
   double gravity1 = 0, gravity2 = 0;
+  std::vector<ParticleSpec> particles;
   // Parsed values as (key, value) text, in a fixed order: recorded in every
   // output; the physics hash covers all but the end of the run (t_end,
   // max_steps), so a run may be extended with --resume.

@@ -2,7 +2,8 @@
 // The momentum predictor (eqs 3.1-3.2): finite volume on the MAC grid,
 // Crank-Nicolson in time, convection by deferred-correction QUICK.
 //
-// Time: rho V (u^{n+1} - u^n)/dt = 1/2 [L^{n+1} u^{n+1} + L^n u^n] - grad p V + F V,
+// Time: rho V (u^{n+1} - u^n)/dt = theta L^{n+1} u^{n+1} + (1 - theta) L^n u^n - grad p V + F V,
+// theta = 1/2 (Crank-Nicolson) unless a steady run asks for 1 (MomentumSettings),
 // where L = -convection + diffusion. The explicit half L^n u^n is built once
 // per time step (explicit_part); the implicit half is linearised about the
 // latest SIMPLE iterate (volume fluxes from it), the pressure and the
@@ -33,6 +34,12 @@ struct MomentumSettings {
   double alpha_u = 0.8;      // velocity under-relaxation in (0, 1]
   int max_sweeps = 6;        // ADI line sweeps per outer iteration
   double sweep_reduction = 1e-2;  // stop sweeping when the residual dropped by this factor
+  // Implicit weight of convection and diffusion: 0.5 is Crank-Nicolson (the
+  // paper's scheme, second order in time); 1 is backward Euler, for marching
+  // to a steady state: CN with dt >> h^2/nu damps the finest modes by a
+  // factor near -1 per step (measured: a Stokes sphere in a tube still
+  // drifting after 400 steps of dt = 100 h^2/nu), backward Euler by ~0.
+  double theta = 0.5;
 };
 
 // The explicit half of Crank-Nicolson at time level n, plus rho V u^n / dt.
@@ -40,7 +47,8 @@ struct MomentumExplicit {
   XFaceField ru;
   YFaceField rv;
 };
-MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt);
+MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt,
+                               double theta);
 
 // Diagonals of the (under-relaxed) momentum systems: what SIMPLE's velocity
 // correction d = A / a_P needs.

@@ -2,9 +2,11 @@
 // One time step by SIMPLE outer iterations (paper §3):
 //   explicit half of CN at t^n;
 //   repeat: momentum predictor (u*, v*) -> pressure correction (p', u, v, p)
-//           [-> rigidity force F (eqs 3.3-3.4), next issue]
-//   until the predictor's mass residual and the change of velocity between
-//   outer iterations are both below their tolerances.
+//           -> rigidity force F (eqs 3.3-3.7, particles.hpp)
+//           [-> collision (§4), next issue]
+//   until the predictor's mass residual, the change of velocity between
+//   outer iterations and the rigidity residual are all below their tolerances;
+//   then the particles move (update) and the density follows them.
 // The continuity residual at the end of the step (after the last correction)
 // is reported: it is at the p' solver's round-off.
 #include <memory>
@@ -12,6 +14,7 @@
 
 #include "bouncekit/cfd/boundary.hpp"
 #include "bouncekit/cfd/momentum.hpp"
+#include "bouncekit/cfd/particles.hpp"
 #include "bouncekit/cfd/pressure.hpp"
 
 namespace bouncekit::cfd {
@@ -32,6 +35,7 @@ struct SimpleSettings {
   // alpha_p = 0.8). SIMPLEC is exact for smooth modes and under-corrects
   // only the rough ones. Default false: the cavity cases were tuned with SIMPLE.
   bool simplec = false;
+  RigiditySettings rigidity;  // the DLM force iteration (runs with particles)
   void validate() const;      // InputError on out-of-range values
 };
 
@@ -41,17 +45,24 @@ struct StepReport {
   double mass_residual = 0;    // of the last predictor
   double velocity_change = 0;  // of the last outer iteration
   double continuity = 0;       // after the last correction
+  double rigidity = 0;         // max phi |u - u_P| / U_ref before the last force update (0 without particles)
   double max_du = 0;           // max |u^{n+1} - u^n| over the step
-  double seconds_momentum = 0, seconds_pressure = 0;
+  double seconds_momentum = 0, seconds_pressure = 0, seconds_rigidity = 0;
 };
 
 class SimpleSolver {
  public:
   // u_ref: the velocity scale of the residuals (the lid speed, the inflow...).
-  SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings set, double u_ref);
+  // With particles, the density becomes rho_f / rho_P through phi and gravity
+  // acts through (rho - rho_f) g (Material::rho_ref = rho_f).
+  SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings set, double u_ref,
+               std::vector<ParticleSpec> particles = {});
   const Grid& grid() const { return grid_; }
   const Boundary& boundary() const { return bc_; }
   const Material& material() const { return mat_; }
+  const ParticleSystem& particles() const { return particles_; }
+  // From a checkpoint: the particles' state, then the density that follows from it.
+  void restore_particles(const std::vector<ParticleState>& states);
   // Advances s by dt. NumericalError (naming the step and time) on NaN or divergence.
   StepReport step(FlowState& s, double dt);
   double seconds_factor() const { return seconds_factor_; }
@@ -62,6 +73,7 @@ class SimpleSolver {
   Material mat_;
   SimpleSettings set_;
   double u_ref_;
+  ParticleSystem particles_;
   PoissonCoefficients pc_;
   std::unique_ptr<PressureSolver> solver_;
   double seconds_factor_ = 0;

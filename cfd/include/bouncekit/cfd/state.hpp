@@ -3,14 +3,13 @@
 //
 // Locations: u on x-faces, v on y-faces, p at cell centres. The density is
 // stored where each momentum equation lives (rho_u on x-faces, rho_v on
-// y-faces), so the DLM's variable density (rho_p inside particles, rho_f
-// outside, through phi) slots in by filling these fields; today they are
-// uniform. The momentum equations are written in the form of eq 2.14,
+// y-faces): the DLM's variable density (rho_p inside particles, rho_f
+// outside, through phi) fills them (particles.hpp). The momentum equations are written in the form of eq 2.14,
 // rho Du/Dt = div sigma + rho g + f, i.e. density times the convective
 // derivative of volumetric fluxes, not d(rho u)/dt.
 //
 // fx, fy: the DLM rigidity force F of eqs 3.1-3.4 (per unit volume, on x- and
-// y-faces), added to the momentum source term; zero until particles exist.
+// y-faces), added to the momentum source term (particles.hpp).
 #include "bouncekit/cfd/grid.hpp"
 
 namespace bouncekit::cfd {
@@ -23,6 +22,10 @@ struct Material {
   // Uniform gravity / body acceleration g of eq 2.14 (the rho g term of b in
   // eq 3.1), along axis 1 and axis 2: the momentum source is rho g V.
   double gravity1 = 0.0, gravity2 = 0.0;
+  // The body force is (rho - rho_ref) g: rho_ref = rho_f takes the
+  // hydrostatic pressure rho_f g.x out of p (runs with particles); 0 keeps
+  // the full rho g (a body-force-driven channel).
+  double rho_ref = 0.0;
   Material() = default;
   Material(const Grid& g, double rho, double mu_);  // uniform; InputError unless rho > 0, mu > 0
 };

@@ -1,0 +1,136 @@
+#pragma once
+// Rigid particles of the DLM method (paper §2-3): the rigidity force of
+// eqs 3.3-3.8 and the particles' motion.
+//
+// Every particle is a disc (planar runs) or a sphere on the axis
+// (axisymmetric runs), with its exact volume fractions phi on the u- and
+// v-control volumes (volume_fraction.hpp). Inside the SIMPLE loop, after the
+// pressure correction, rigidify() does one rigidity iteration:
+//   U_P, omega from the phi-weighted momentum of the current u (eq 3.7),
+//   u_P = U_P + omega x r (eq 3.6), u_R = (1 - phi) u + phi u_P (eq 3.5),
+//   F = F* + C rho_P (u_R - u) on every face the particle covers (eqs 3.3-3.4).
+// The paper writes C rho_P A (u - u_R) for a force per cell with its sign
+// convention; here F is a force per unit volume added to the momentum source,
+// so it pushes u towards u_R. C (1/time) is one constant per particle and
+// iteration, the mean a_P / (rho V) of the momentum equations on its faces
+// times `relaxation`: then one iteration moves u most of the way to u_R
+// whether inertia or viscosity dominates a_P.
+//
+// Eq 3.7 discretely: U_P and omega are the least-squares rigid fit of the
+// face velocities with weights w = phi dV (rho_P is uniform in a particle),
+//   min sum_u-faces w (u - U1 + omega dy)^2 + sum_v-faces w (v - U2 - omega dx)^2,
+// a 3x3 system in planar runs (U1, U2, omega) and the weighted mean of u in
+// axisymmetric runs (a sphere on the axis has U2 = 0 and omega = 0). Its
+// normal equations are exactly sum w (u - u_P) = 0 and sum w r x (u - u_P) = 0,
+// and since each force increment is C rho_P phi (u_P - u) with one C, the
+// increment's net force and torque on a free particle are zero at every
+// iteration (eq 3.8), to round-off. At convergence u = u_R, i.e. u = u_P on
+// every face with phi > 0.
+//
+// Motions: `free` (eq 3.7), `prescribed` (u_P given: a body held still or
+// towed at a fixed velocity; then sum F dV is the force holding it).
+// `moves` = false freezes the position (quasi-steady runs: the drag of a
+// sphere at a given distance from a wall).
+//
+// Density: rho = rho_f + sum_k (rho_Pk - rho_f) phi_k on each face (eq 2.17
+// through phi), refreshed whenever the particles move. Gravity acts through
+// (rho - rho_f) g with the hydrostatic pressure rho_f g.x taken out of p.
+//
+// The hydrodynamic force reported is the fluid's force on the particle
+// without the hydrostatic buoyancy (drag, lift, added mass, history):
+//   F_h = M dU/dt - (M - rho_f V) g - sum F dV,
+// from the integrated momentum equation over the particle (the last term is
+// zero for a free particle).
+#include <string>
+#include <vector>
+
+#include "bouncekit/cfd/boundary.hpp"
+#include "bouncekit/cfd/grid.hpp"
+#include "bouncekit/cfd/momentum.hpp"
+#include "bouncekit/cfd/state.hpp"
+
+namespace bouncekit::cfd {
+
+enum class Motion { free, prescribed };
+std::string to_string(Motion m);
+
+struct ParticleSpec {
+  double radius = 0, density = 0;
+  double c1 = 0, c2 = 0;      // centre (axis 1, axis 2); c2 = 0 in axisymmetric runs
+  double u1 = 0, u2 = 0;      // initial (free) or prescribed (prescribed) velocity
+  double omega = 0;           // initial or prescribed angular velocity (planar only)
+  Motion motion = Motion::free;
+  bool moves = true;          // false: the position stays (quasi-steady runs)
+};
+
+// One particle's state and its diagnostics of the last step.
+struct ParticleState {
+  ParticleSpec spec;
+  double c1 = 0, c2 = 0, angle = 0;  // centre and rotation angle
+  double u1 = 0, u2 = 0, omega = 0;  // U_P, omega (eq 3.7)
+  double f1 = 0, f2 = 0, torque = 0; // hydrodynamic force and torque (see the header)
+  double hold1 = 0, hold2 = 0, hold_torque = 0;  // sum F dV, sum r x F dV (the holding force)
+  double mass = 0, volume = 0, inertia = 0;       // of the discrete particle (per radian in axisymmetric runs)
+  double gap = 0;                    // to the nearest wall or particle surface
+};
+
+struct RigiditySettings {
+  double relaxation = 0.5;  // the factor on C, in (0, 2): 1 ends in a limit cycle in a Stokes tube (measured), 0.5 converges
+  double tol = 1e-6;        // max phi |u - u_P| / U_ref at convergence of the outer loop
+  void validate() const;
+};
+
+class ParticleSystem {
+ public:
+  ParticleSystem() = default;
+  ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, std::vector<ParticleSpec> specs, RigiditySettings set);
+
+  bool empty() const { return p_.empty(); }
+  std::size_t size() const { return p_.size(); }
+  const std::vector<ParticleState>& particles() const { return p_; }
+  // Replaces the dynamic state (from a checkpoint); recomputes phi.
+  void restore(const Grid& g, const std::vector<ParticleState>& states);
+
+  // The density fields of eq 2.17 through phi.
+  void fill_density(const Grid& g, Material& m) const;
+  // Sets u = u_P on the faces the particles cover (a rigid initial state).
+  void impose_rigid_velocity(const Grid& g, FlowState& s) const;
+  // Start of a time step: remembers U^n, omega^n for the force and the position update.
+  void begin_step();
+  // One rigidity iteration (eqs 3.3-3.7) on s.fx, s.fy; returns the rigidity
+  // residual max phi |u - u_P| / u_ref before the update.
+  double rigidify(const Grid& g, const MomentumResult& mr, const Material& m, double u_ref, FlowState& s);
+  // End of a converged time step: the diagnostics, the new positions (CN:
+  // the mean of U^n and U^{n+1}), phi at the new positions. NumericalError
+  // if a particle leaves the domain.
+  void end_step(const Grid& g, const Material& m, const FlowState& s, double dt, double t);
+
+  const CellField& cell_fraction() const { return phi_cell_; }  // sum over particles (output)
+
+ private:
+  struct Entry {  // one face a particle covers
+    int i, j;
+    double w;     // phi dV
+    double phi;
+    double d1, d2;  // face node minus particle centre
+  };
+  struct Cover {
+    std::vector<Entry> u, v;
+  };
+  void compute_cover(const Grid& g, std::size_t k);
+  void refresh_cell_fraction(const Grid& g);
+  void rigid_fit(const FlowState& s, std::size_t k, double& U1, double& U2, double& W) const;
+  double gap_of(std::size_t k) const;
+
+  Geometry geometry_ = Geometry::planar;
+  Boundary bc_;
+  double lo1_ = 0, hi1_ = 0, lo2_ = 0, hi2_ = 0;
+  double rho_f_ = 1;
+  RigiditySettings set_;
+  std::vector<ParticleState> p_;
+  std::vector<Cover> cover_;
+  std::vector<double> u1_old_, u2_old_, om_old_;
+  CellField phi_cell_;
+};
+
+}  // namespace bouncekit::cfd
