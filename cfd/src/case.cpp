@@ -82,16 +82,18 @@ CfdCase load_case(const std::filesystem::path& file) {
     b.tangential = s.real("tangential", -1e30, 1e30, 0.0);
     b.normal = s.real("normal", -1e30, 1e30, 0.0);
     s.reject_unknown_keys();
-    if (b.kind == BcKind::wall && b.normal != 0.0)
-      throw InputError(s.where("normal") + ": a wall does not move normally (give 0 or leave it out)");
-    {  // Boundary::validate decides what runs; checked per side so the message names the line
-      Boundary one;
-      one.side[std::size_t(k)] = b;
-      try {
-        one.validate(c.grid);
-      } catch (const InputError& e) {
-        throw InputError(s.where("kind") + ": " + e.what());
-      }
+    // Boundary decides what is allowed; checked per side here so that the
+    // message names the line: the kind's, or the velocity's when it was given.
+    try {
+      Boundary::check_kind(c.grid, Side(k), b.kind);
+    } catch (const InputError& e) {
+      throw InputError(s.where("kind") + ": " + e.what());
+    }
+    try {
+      Boundary::check_velocity(Side(k), b);
+    } catch (const InputError& e) {
+      const char* key = s.has("normal") ? "normal" : s.has("tangential") ? "tangential" : "kind";
+      throw InputError(s.where(key) + ": " + e.what());
     }
     u_bc = std::max({u_bc, std::abs(b.tangential), std::abs(b.normal)});
     const std::string pre = std::string("boundary.") + sides[k];

@@ -46,6 +46,15 @@ struct Faces4 {
   double sink = 0;
 };
 
+// A face on an outflow side. Its neighbour node is the ghost equal to the
+// node itself (zero normal gradient, set by the caller), so the face value is
+// the node's whichever way the flux goes: upwind, no QUICK correction, and no
+// diffusive flux.
+inline void outflow_face(Face& f) {
+  f.D = 0;
+  f.dq = 0;
+}
+
 inline int wrap_index(int k, int n) { return ((k % n) + n) % n; }
 inline int wrap_shift(int k, int n) { return (k - wrap_index(k, n)) / n; }
 
@@ -63,6 +72,7 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
   const Axis &X = g.x(), &Y = g.y();
   const int nx = g.nx(), ny = g.ny();
   const bool per = bc.periodic1(), axis = bc.axis_south();
+  const bool outS = bc.is(Side::south, BcKind::outflow), outN = bc.is(Side::north, BcKind::outflow);
   const double uS = bc[Side::south].tangential, uN = bc[Side::north].tangential;
   const double L = X.hi() - X.lo();
   Faces4 r;
@@ -99,10 +109,13 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
   }
   // Along y: extended nodes m = 0 (south wall), 1..ny (centres), ny+1 (north wall).
   // On the symmetry axis u_z is even in r: node 0 is the mirror image of the first centre.
+  // On an outflow side the boundary node equals the first centre (zero gradient).
   auto py = [&](int m) {
     return m == 0 ? (axis ? -Y.centre[0] : Y.lo()) : m == ny + 1 ? Y.hi() : Y.centre[m - 1];
   };
-  auto vy = [&](int m) { return m == 0 ? (axis ? u(i, 0) : uS) : m == ny + 1 ? uN : u(i, m - 1); };
+  auto vy = [&](int m) {
+    return m == 0 ? (axis || outS ? u(i, 0) : uS) : m == ny + 1 ? (outN ? u(i, ny - 1) : uN) : u(i, m - 1);
+  };
   const double hw = 0.5 * ww, he = 0.5 * X.width(i), gap = hw + he;
   {
     // On the axis metric_face(0) = 0: no flux, no conductance.
@@ -113,6 +126,7 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     s.nb = vy(j);
     s.fixed = (j == 0);
     s.dq = quick_minus_upwind(py, vy, ny + 2, j, Y.face[j], Fs);
+    if (j == 0 && outS) outflow_face(s);
     const double Fn = (v(cw, j + 1) * hw + v(i, j + 1) * he) * g.metric_face(j + 1);
     Face& n = r.f[3];
     n.F = Fn;
@@ -120,6 +134,7 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     n.nb = vy(j + 2);
     n.fixed = (j + 1 == ny);
     n.dq = quick_minus_upwind(py, vy, ny + 2, j + 1, Y.face[j + 1], Fn);
+    if (j + 1 == ny && outN) outflow_face(n);
   }
   return r;
 }
@@ -129,13 +144,17 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
   const Axis &X = g.x(), &Y = g.y();
   const int nx = g.nx(), ny = g.ny();
   const bool per = bc.periodic1(), axi = g.geometry() == Geometry::axisymmetric;
+  const bool outW = bc.is(Side::west, BcKind::outflow), outE = bc.is(Side::east, BcKind::outflow);
   const double vW = bc[Side::west].tangential, vE = bc[Side::east].tangential;
   const double L = X.hi() - X.lo();
   Faces4 r;
-  // Along x: extended nodes m = 0 (west wall), 1..nx (centres), nx+1 (east wall).
+  // Along x: extended nodes m = 0 (west wall), 1..nx (centres), nx+1 (east wall);
+  // on an outflow side the boundary node equals the first centre (zero gradient).
   // Periodic: node m for any integer m is the centre of cell (m-1) mod nx, shifted by whole periods.
   auto px = [&](int m) { return m == 0 ? X.lo() : m == nx + 1 ? X.hi() : X.centre[m - 1]; };
-  auto vx = [&](int m) { return m == 0 ? vW : m == nx + 1 ? vE : v(m - 1, j); };
+  auto vx = [&](int m) {
+    return m == 0 ? (outW ? v(0, j) : vW) : m == nx + 1 ? (outE ? v(nx - 1, j) : vE) : v(m - 1, j);
+  };
   auto ppx = [&](int q) { const int k = q - nx - 1; return X.centre[wrap_index(k, nx)] + L * wrap_shift(k, nx); };
   auto pvx = [&](int q) { return v(wrap_index(q - nx - 1, nx), j); };
   auto dq_x = [&](int m, double xf, double F) {
@@ -154,6 +173,7 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     w.fixed = !per && (i == 0);
     w.wrap = per && (i == 0);
     w.dq = dq_x(i, X.face[i], Fw);
+    if (i == 0 && outW) outflow_face(w);
     const double Fe = (u(i + 1, j - 1) * hs * g.metric_centre(j - 1) + u(i + 1, j) * hn * g.metric_centre(j));
     Face& e = r.f[1];
     e.F = Fe;
@@ -162,6 +182,7 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     e.fixed = !per && (i + 1 == nx);
     e.wrap = per && (i + 1 == nx);
     e.dq = dq_x(i + 1, X.face[i + 1], Fe);
+    if (i + 1 == nx && outE) outflow_face(e);
   }
   // Along y: nodes v(i, k) at Y.face[k], k = 0..ny; face k at Y.centre[k].
   auto py = [&](int k) { return Y.face[k]; };

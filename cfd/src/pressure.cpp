@@ -11,7 +11,10 @@
 namespace bouncekit::cfd {
 
 PoissonCoefficients poisson_coefficients(const Grid& g, const Boundary& bc, double rho) {
-  // Walls and the axis: boundary faces carry no correction (outflow would make them Dirichlet).
+  // No boundary face carries a correction: walls, the axis and inflow fix the
+  // normal velocity, and so does outflow during the p' solve (its velocity is
+  // extrapolated before it, Patankar / Versteeg & Malalasekera): Neumann all
+  // round, so the matrix does not depend on the boundary velocities.
   PoissonCoefficients c{XFaceField(g), YFaceField(g), bc.periodic1()};
   const int nx = g.nx(), ny = g.ny();
   for (int j = 0; j < ny; ++j)

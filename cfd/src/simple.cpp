@@ -30,7 +30,7 @@ void SimpleSettings::validate() const {
 }
 
 SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings set, double u_ref)
-    : grid_(std::move(grid)), bc_(bc), mat_(std::move(mat)), set_(set), u_ref_(u_ref) {
+    : grid_(std::move(grid)), bc_(bc), bc_old_(bc), mat_(std::move(mat)), set_(set), u_ref_(u_ref) {
   set_.validate();
   bc_.validate(grid_);
   if (!(u_ref_ > 0)) throw InputError("simple: the reference velocity must be > 0");
@@ -41,6 +41,16 @@ SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings 
   solver_ = make_pressure_solver(set_.pressure_backend);
   solver_->factor(grid_, pc_);  // constant coefficients (rho_f): once per run
   seconds_factor_ = since(t0);
+}
+
+void SimpleSolver::set_boundary(const Boundary& bc) {
+  for (int k = 0; k < 4; ++k)
+    if (bc.side[std::size_t(k)].kind != bc_.side[std::size_t(k)].kind)
+      throw InputError("simple: set_boundary may change the velocities only, not the kind (" + to_string(Side(k)) +
+                       ": " + to_string(bc_.side[std::size_t(k)].kind) + " -> " +
+                       to_string(bc.side[std::size_t(k)].kind) + ")");
+  bc.validate(grid_);
+  bc_ = bc;
 }
 
 namespace {
@@ -67,17 +77,20 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t) + ": bad dt " + fmt_g(dt));
   StepReport rep;
-  apply_boundary_velocity(grid_, bc_, s.u, s.v);
+  // The explicit half at t^n with the boundary of t^n, then the boundary of t^{n+1}.
+  apply_boundary_velocity(grid_, bc_old_, s.u, s.v);
   const XFaceField u0 = s.u;
   const YFaceField v0 = s.v;
   auto t0 = Clock::now();
-  const MomentumExplicit ex = explicit_part(grid_, bc_, mat_, s, dt);
+  const MomentumExplicit ex = explicit_part(grid_, bc_old_, mat_, s, dt);
+  apply_boundary_velocity(grid_, bc_, s.u, s.v);
   rep.seconds_momentum += since(t0);
   for (int k = 1; k <= set_.max_outer; ++k) {
     const XFaceField uk = s.u;
     const YFaceField vk = s.v;
     t0 = Clock::now();
     const MomentumResult mr = predict_velocity(grid_, bc_, mat_, ex, dt, set_.momentum, s);
+    apply_outflow_velocity(grid_, bc_, s.u, s.v);  // from u*: held fixed (Neumann) in the p' solve
     const double tau = correction_scale(grid_, mat_, mr, set_.simplec, dt);
     rep.seconds_momentum += since(t0);
     t0 = Clock::now();
@@ -103,6 +116,7 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
                            ": NaN in the pressure");
   s.t += dt;
   ++s.step;
+  bc_old_ = bc_;
   return rep;
 }
 

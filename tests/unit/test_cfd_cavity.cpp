@@ -54,7 +54,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_an_input_error) {
   bad.alpha_p = 1.5;
   BOOST_CHECK_THROW(SimpleSolver(g, Boundary::cavity(1.0), Material(g, 1.0, 0.01), bad, 1.0), InputError);
   Boundary b = Boundary::cavity(1.0);
-  b[Side::east].kind = BcKind::outflow;
+  b[Side::east].kind = BcKind::inflow;  // with a zero normal velocity: nothing enters
   BOOST_CHECK_THROW(SimpleSolver(g, b, Material(g, 1.0, 0.01), SimpleSettings{}, 1.0), InputError);
 }
 

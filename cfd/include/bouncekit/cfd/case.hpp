@@ -6,7 +6,10 @@
 //   [grid] ...                      # see case_grid.hpp
 //   [fluid]   density = 1.0, viscosity = 0.01
 //   [boundary.west] kind = "wall", tangential = 0.0 [, normal = 0.0]   # also east, south, north
-//                   kinds: wall | inflow | outflow | periodic | symmetry_axis (only wall runs today)
+//                   kinds (boundary.hpp): wall | inflow | outflow | periodic | symmetry_axis
+//                   wall: tangential (sliding), normal = 0; inflow: normal (entering: > 0 on
+//                   west/south, < 0 on east/north) and tangential; outflow, periodic,
+//                   symmetry_axis: no velocities
 //   [time]    dt = 0.01  or  cfl = 0.5 (+ dt_max = 1.0)
 //             t_end = 2.0  or  steady = true, tol = 1e-5 (+ t_end as a time limit)
 //             max_steps = 100000 (optional)

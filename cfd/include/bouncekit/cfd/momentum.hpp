@@ -18,7 +18,11 @@
 // the downstream one, evaluated at the actual face position, so it stays
 // exact for quadratics on stretched grids. Where the second upstream node does
 // not exist (the first face next to a boundary-normal row), the face value is
-// linear (central) instead. Walls enter as nodes located on the wall.
+// linear (central) instead. Walls and inflow enter as nodes located on the
+// side; on an outflow side the tangential component's boundary node is its
+// neighbour's value (zero gradient: no diffusion, upwind convection through
+// the side), and the boundary-normal velocity (a fixed node of the systems
+// here) is set by apply_outflow_velocity between the predictor and the p' solve.
 //
 // Linear systems: alternating-direction line Gauss-Seidel (TDMA along x rows
 // then y columns), a few sweeps per outer iteration: SIMPLE needs only a

@@ -11,10 +11,11 @@
 // the converged solution does not depend on tau (p' -> 0 at convergence);
 // tau only sets how fast the outer iterations converge.
 //
-// Nullspace: with walls (or any Neumann boundary) all round, p' is defined up
-// to a constant. Cell (0, 0) is pinned (p' = 0: its row and column replaced by
-// the identity, keeping the matrix symmetric positive definite); the mass
-// imbalance over a closed domain sums to zero, so nothing is lost.
+// Nullspace: with Neumann boundaries all round, p' is defined up to a
+// constant. Cell (0, 0) is pinned (p' = 0: its row and column replaced by the
+// identity, keeping the matrix symmetric positive definite); the mass
+// imbalance sums to zero over the domain (closed, or with the outflow
+// balanced against the inflow by apply_outflow_velocity), so nothing is lost.
 #include <memory>
 #include <string>
 
@@ -24,8 +25,9 @@
 
 namespace bouncekit::cfd {
 
-// Face conductances of the p' equation (A / (rho delta)), zero on walls and
-// on the symmetry axis (its face area is 0). Periodic in axis 1: cx(0, j) =
+// Face conductances of the p' equation (A / (rho delta)), zero on every
+// boundary face: walls, inflow, outflow (whose velocity is extrapolated before
+// the p' solve and held during it) and the symmetry axis (its face area is 0). Periodic in axis 1: cx(0, j) =
 // cx(nx, j) is the seam face, linking cells (nx-1, j) and (0, j); with walls
 // (or the axis) on the other sides p' is still defined up to a constant only,
 // and pinning cell (0, 0) still removes it (the seam fluxes cancel in the sum).

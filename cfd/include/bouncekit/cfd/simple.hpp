@@ -1,7 +1,8 @@
 #pragma once
 // One time step by SIMPLE outer iterations (paper §3):
 //   explicit half of CN at t^n;
-//   repeat: momentum predictor (u*, v*) -> pressure correction (p', u, v, p)
+//   repeat: momentum predictor (u*, v*) -> outflow velocities from u*, v*
+//           -> pressure correction (p', u, v, p)
 //           [-> rigidity force F (eqs 3.3-3.4), next issue]
 //   until the predictor's mass residual and the change of velocity between
 //   outer iterations are both below their tolerances.
@@ -54,11 +55,19 @@ class SimpleSolver {
   const Material& material() const { return mat_; }
   // Advances s by dt. NumericalError (naming the step and time) on NaN or divergence.
   StepReport step(FlowState& s, double dt);
+  // New boundary velocities from the next step on (a moving domain: sliding
+  // walls, a changing inflow). Only the velocities may change, not the kinds
+  // (the p' matrix depends on the kinds only, so it is not refactored):
+  // InputError otherwise, or if the new velocities are invalid. They are the
+  // values at the end of the next step, t^{n+1}; the explicit half of
+  // Crank-Nicolson keeps the ones of the previous step (t^n).
+  void set_boundary(const Boundary& bc);
   double seconds_factor() const { return seconds_factor_; }
 
  private:
   Grid grid_;
   Boundary bc_;
+  Boundary bc_old_;  // the boundary of the last step (t^n), for the explicit half of CN
   Material mat_;
   SimpleSettings set_;
   double u_ref_;
