@@ -89,6 +89,18 @@ BOOST_AUTO_TEST_CASE(good_case_loads) {
   BOOST_TEST(c.physics_hash.size() == 16u);
 }
 
+BOOST_AUTO_TEST_CASE(inflow_and_outflow_load) {
+  TempDir dir;
+  std::string text = replace(kGood, "[boundary.west]\nkind = \"wall\"", "[boundary.west]\nkind = \"inflow\"\nnormal = 3.0\ntangential = 0.5");
+  text = replace(text, "[boundary.east]\nkind = \"wall\"", "[boundary.east]\nkind = \"outflow\"");
+  const CfdCase c = load(dir, text);
+  BOOST_TEST((c.boundary[Side::west].kind == BcKind::inflow));
+  BOOST_TEST(c.boundary[Side::west].normal == 3.0);
+  BOOST_TEST(c.boundary[Side::west].tangential == 0.5);
+  BOOST_TEST((c.boundary[Side::east].kind == BcKind::outflow));
+  BOOST_TEST(c.u_ref == 3.0);  // default: the fastest boundary velocity, here the inflow
+}
+
 BOOST_AUTO_TEST_CASE(hash_ignores_t_end_but_not_physics) {
   TempDir dir;
   const std::string h = load(dir, kGood).physics_hash;

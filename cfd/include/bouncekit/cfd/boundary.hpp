@@ -19,6 +19,11 @@
 //    side, the total flux stays 0). The tangential velocity has zero normal
 //    gradient (no diffusive flux through the side) and convection through the
 //    side is upwind. No prescribed velocity (normal = tangential = 0).
+//    Measured limitation: the outflow face follows its neighbour from one
+//    outer iteration to the next, and SIMPLE (simplec = false) over-corrects
+//    when diffusion dominates; together the outer iterations diverged at the
+//    outlet of a pipe at mu dt / (rho h^2) ~ 3 where SIMPLEC converges (see
+//    tests/unit/test_cfd_inflow_outflow.cpp). Use SIMPLEC, or a smaller dt.
 //  - periodic in axis 1 (west and east both periodic: u(0, j) = u(nx, j) is
 //    one unknown, v and p wrap around).
 //  - symmetry_axis: r = 0, the south side of an axisymmetric grid only: v =
