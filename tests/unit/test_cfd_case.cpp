@@ -89,6 +89,18 @@ BOOST_AUTO_TEST_CASE(good_case_loads) {
   BOOST_TEST(c.physics_hash.size() == 16u);
 }
 
+BOOST_AUTO_TEST_CASE(inflow_and_outflow_load) {
+  TempDir dir;
+  std::string text = replace(kGood, "[boundary.west]\nkind = \"wall\"", "[boundary.west]\nkind = \"inflow\"\nnormal = 3.0\ntangential = 0.5");
+  text = replace(text, "[boundary.east]\nkind = \"wall\"", "[boundary.east]\nkind = \"outflow\"");
+  const CfdCase c = load(dir, text);
+  BOOST_TEST((c.boundary[Side::west].kind == BcKind::inflow));
+  BOOST_TEST(c.boundary[Side::west].normal == 3.0);
+  BOOST_TEST(c.boundary[Side::west].tangential == 0.5);
+  BOOST_TEST((c.boundary[Side::east].kind == BcKind::outflow));
+  BOOST_TEST(c.u_ref == 3.0);  // default: the fastest boundary velocity, here the inflow
+}
+
 BOOST_AUTO_TEST_CASE(hash_ignores_t_end_but_not_physics) {
   TempDir dir;
   const std::string h = load(dir, kGood).physics_hash;
@@ -112,8 +124,12 @@ const Bad kBad[] = {
     {"missing table", "[fluid]\ndensity = 1.0\nviscosity = 0.01\n", "", "case.toml", "fluid"},
     {"wrong axis name", "[grid.y]", "[grid.r]", "case.toml", "grid"},
     {"bad unit", "units = \"CGS\"", "units = \"furlongs\"", "case.toml:1", "units"},
-    {"kind not yet implemented", "[boundary.east]\nkind = \"wall\"", "[boundary.east]\nkind = \"outflow\"", "case.toml:14",
-     "boundary.east.kind"},
+    {"inflow leaving the domain", "[boundary.east]\nkind = \"wall\"", "[boundary.east]\nkind = \"inflow\"\nnormal = 1.0",
+     "case.toml:15", "boundary.east.normal"},
+    {"outflow with a velocity", "[boundary.east]\nkind = \"wall\"",
+     "[boundary.east]\nkind = \"outflow\"\ntangential = 1.0", "case.toml:15", "boundary.east.tangential"},
+    {"wall moving normally", "[boundary.east]\nkind = \"wall\"", "[boundary.east]\nkind = \"wall\"\nnormal = 1.0",
+     "case.toml:15", "boundary.east.normal"},
     {"unknown kind", "[boundary.east]\nkind = \"wall\"", "[boundary.east]\nkind = \"sticky\"", "case.toml:14",
      "boundary.east.kind"},
     {"both dt and cfl", "dt = 0.01", "dt = 0.01\ncfl = 0.5", "case.toml:21", "time.dt"},
