@@ -138,11 +138,12 @@ void ParticleSystem::begin_step() {
 }
 
 // Eq 3.7 as the weighted least-squares rigid fit (see the header).
-void ParticleSystem::rigid_fit(const FlowState& s, std::size_t k, double& U1, double& U2, double& W) const {
+void ParticleSystem::rigid_fit(const XFaceField& a, const YFaceField& b, std::size_t k, double& U1, double& U2,
+                               double& W) const {
   const Cover& c = cover_[k];
   double wu = 0, wv = 0, su = 0, sv = 0, wu_d2 = 0, wv_d1 = 0, i2 = 0, mom = 0;
   for (const Entry& e : c.u) {
-    const double u = s.u(e.i, e.j);
+    const double u = a(e.i, e.j);
     wu += e.w;
     su += e.w * u;
     wu_d2 += e.w * e.d2;
@@ -150,7 +151,7 @@ void ParticleSystem::rigid_fit(const FlowState& s, std::size_t k, double& U1, do
     mom -= e.w * e.d2 * u;
   }
   for (const Entry& e : c.v) {
-    const double v = s.v(e.i, e.j);
+    const double v = b(e.i, e.j);
     wv += e.w;
     sv += e.w * v;
     wv_d1 += e.w * e.d1;
@@ -205,6 +206,31 @@ double ParticleSystem::rigidify(const Grid& g, const MomentumResult& mr, const M
   if (bc_.periodic1())
     for (int j = 0; j < g.ny(); ++j) s.fx(g.nx(), j) = s.fx(0, j);
   return residual / u_ref;
+}
+
+void ParticleSystem::carry_force(const Grid& g, FlowState& s) const {
+  XFaceField fx(g);
+  YFaceField fy(g);
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    const Cover& c = cover_[k];
+    for (const Entry& e : c.u) fx(e.i, e.j) = s.fx(e.i, e.j);
+    for (const Entry& e : c.v) fy(e.i, e.j) = s.fy(e.i, e.j);
+    if (p_[k].spec.motion != Motion::free) continue;
+    // F = rho_P phi g on the cover; fit g like a velocity and subtract the rigid part.
+    XFaceField gx(g);
+    YFaceField gy(g);
+    const double rp = p_[k].spec.density;
+    for (const Entry& e : c.u) gx(e.i, e.j) = fx(e.i, e.j) / (rp * e.phi);
+    for (const Entry& e : c.v) gy(e.i, e.j) = fy(e.i, e.j) / (rp * e.phi);
+    double G1 = 0, G2 = 0, GW = 0;
+    rigid_fit(gx, gy, k, G1, G2, GW);
+    for (const Entry& e : c.u) fx(e.i, e.j) -= rp * e.phi * (G1 - GW * e.d2);
+    for (const Entry& e : c.v) fy(e.i, e.j) -= rp * e.phi * (G2 + GW * e.d1);
+  }
+  if (bc_.periodic1())
+    for (int j = 0; j < g.ny(); ++j) fx(g.nx(), j) = fx(0, j);
+  s.fx = std::move(fx);
+  s.fy = std::move(fy);
 }
 
 void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState& s, double dt, double t) {

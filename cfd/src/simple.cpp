@@ -138,6 +138,7 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
     t0 = Clock::now();
     particles_.end_step(grid_, mat_, s, dt, s.t + dt);
     particles_.fill_density(grid_, mat_);
+    particles_.carry_force(grid_, s);
     rep.seconds_rigidity += since(t0);
   }
   s.t += dt;

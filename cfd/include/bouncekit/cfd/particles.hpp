@@ -105,6 +105,13 @@ class ParticleSystem {
   // if a particle leaves the domain.
   void end_step(const Grid& g, const Material& m, const FlowState& s, double dt, double t);
 
+  // After the particles moved: the rigidity force carried to the next step as
+  // its first F* is cut to the faces the particles now cover (a face the
+  // particle left must not keep forcing the fluid), and for a free particle
+  // the net force and torque the cut left are removed (the rigid fit of
+  // F / (rho_P phi), subtracted), so eq 3.8 still holds.
+  void carry_force(const Grid& g, FlowState& s) const;
+
   const CellField& cell_fraction() const { return phi_cell_; }  // sum over particles (output)
 
  private:
@@ -119,7 +126,11 @@ class ParticleSystem {
   };
   void compute_cover(const Grid& g, std::size_t k);
   void refresh_cell_fraction(const Grid& g);
-  void rigid_fit(const FlowState& s, std::size_t k, double& U1, double& U2, double& W) const;
+  // Eq 3.7's fit of the face values a(i, j) (x-faces), b(i, j) (y-faces), divided by `scale` face-wise if given.
+  void rigid_fit(const XFaceField& a, const YFaceField& b, std::size_t k, double& U1, double& U2, double& W) const;
+  void rigid_fit(const FlowState& s, std::size_t k, double& U1, double& U2, double& W) const {
+    rigid_fit(s.u, s.v, k, U1, U2, W);
+  }
   double gap_of(std::size_t k) const;
 
   Geometry geometry_ = Geometry::planar;

@@ -1,0 +1,213 @@
+// The DLM particles of cfd/ (paper eqs 3.3-3.8, particles.hpp).
+//
+// 1. Eq 3.7 as a rigid fit: a rigid velocity field U + omega x r is recovered
+//    exactly (to round-off), and its rigidity residual is round-off.
+// 2. Eq 3.8: for a free particle, each force increment has zero net force and
+//    torque (the fit's normal equations), to round-off, whatever the field.
+// 3. Density through phi (eq 2.17): sum (rho - rho_f) dV over the faces is
+//    (rho_P - rho_f) times the particle's discrete volume, which converges
+//    to pi R^2 at second order (the volume fractions are exact).
+// 4. A sedimenting disc in a closed box, integrated: the rigidity force stays
+//    zero-sum (eq 3.8 over a whole run, relative to the buoyant weight), the
+//    particle falls, and x stays on the symmetry line.
+// 5. A case file with a particle, run, checkpointed and resumed: bit-identical
+//    to the uninterrupted run (F* and the particle state are checkpointed).
+#define BOOST_TEST_MODULE cfd_particles
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <unistd.h>
+
+#include "bouncekit/cfd/case.hpp"
+#include "bouncekit/cfd/particles.hpp"
+#include "bouncekit/cfd/run.hpp"
+#include "bouncekit/cfd/simple.hpp"
+#include "bouncekit/error.hpp"
+
+using namespace bouncekit;
+using namespace bouncekit::cfd;
+namespace fs = std::filesystem;
+
+namespace {
+
+Grid box_grid(int n, double ratio = 1.0) {
+  return Grid(make_axis(0.0, {{1.0, n, ratio}}), make_axis(0.0, {{1.0, n, 1.0}}), Geometry::planar);
+}
+
+MomentumResult unit_diagonal(const Grid& g) {
+  MomentumResult mr{XFaceField(g, 1.0), YFaceField(g, 1.0), XFaceField(g), YFaceField(g), 0, 0};
+  return mr;
+}
+
+ParticleSpec disc(double x, double y, double R, double rho) {
+  ParticleSpec p;
+  p.c1 = x;
+  p.c2 = y;
+  p.radius = R;
+  p.density = rho;
+  return p;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(rigid_field_is_recovered_exactly) {
+  const Grid g = box_grid(40, 1.02);
+  ParticleSystem ps(g, Boundary::cavity(0.0), 1.0, {disc(0.43, 0.55, 0.17, 2.0)}, RigiditySettings{});
+  const double U = 0.3, V = -0.2, W = 0.7, xc = 0.43, yc = 0.55;
+  FlowState s(g);
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 0; i <= g.nx(); ++i) s.u(i, j) = U - W * (g.y().centre[j] - yc);
+  for (int j = 0; j <= g.ny(); ++j)
+    for (int i = 0; i < g.nx(); ++i) s.v(i, j) = V + W * (g.x().centre[i] - xc);
+  Material m(g, 1.0, 0.01);
+  ps.fill_density(g, m);
+  const double res = ps.rigidify(g, unit_diagonal(g), m, 1.0, s);
+  const ParticleState& p = ps.particles()[0];
+  BOOST_TEST_MESSAGE("rigid fit: dU " << p.u1 - U << " dV " << p.u2 - V << " domega " << p.omega - W << " residual " << res);
+  // Round-off of a 3x3 solve of sums over ~400 faces: 1e-13 is ~500 eps.
+  BOOST_TEST(std::abs(p.u1 - U) < 1e-13);
+  BOOST_TEST(std::abs(p.u2 - V) < 1e-13);
+  BOOST_TEST(std::abs(p.omega - W) < 1e-12);
+  BOOST_TEST(res < 1e-13);
+}
+
+BOOST_AUTO_TEST_CASE(force_increment_has_zero_net_force_and_torque) {
+  const Grid g = box_grid(48, 1.015);
+  ParticleSystem ps(g, Boundary::cavity(0.0), 1.0, {disc(0.5, 0.45, 0.2, 1.5)}, RigiditySettings{});
+  FlowState s(g);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> d(-1, 1);
+  for (double& x : s.u.data()) x = d(rng);
+  for (double& x : s.v.data()) x = d(rng);
+  Material m(g, 1.0, 0.01);
+  ps.fill_density(g, m);
+  ps.rigidify(g, unit_diagonal(g), m, 1.0, s);
+  // The force on the fluid inside the particle (per unit length): sum f dV and sum r x f dV.
+  double F1 = 0, F2 = 0, T = 0, scale = 0;
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 1; i < g.nx(); ++i) {
+      const double f = s.fx(i, j) * g.u_volume(i, j);
+      F1 += f;
+      T -= (g.y().centre[j] - 0.45) * f;
+      scale += std::abs(f);
+    }
+  for (int j = 1; j < g.ny(); ++j)
+    for (int i = 0; i < g.nx(); ++i) {
+      const double f = s.fy(i, j) * g.v_volume(i, j);
+      F2 += f;
+      T += (g.x().centre[i] - 0.5) * f;
+      scale += std::abs(f);
+    }
+  BOOST_TEST_MESSAGE("eq 3.8: net force " << F1 / scale << ", " << F2 / scale << ", torque " << T / scale
+                                          << " (relative to sum |f| dV = " << scale << ")");
+  // Exact in exact arithmetic (normal equations of the fit); sums of ~900
+  // terms of random sign: round-off ~ sqrt(900) eps, 1e-13 leaves margin.
+  BOOST_TEST(std::abs(F1) / scale < 1e-13);
+  BOOST_TEST(std::abs(F2) / scale < 1e-13);
+  BOOST_TEST(std::abs(T) / scale < 1e-13);
+}
+
+BOOST_AUTO_TEST_CASE(density_follows_phi_at_second_order) {
+  double prev = 0;
+  for (int n : {32, 64, 128}) {
+    const Grid g = box_grid(n);
+    ParticleSystem ps(g, Boundary::cavity(0.0), 1.0, {disc(0.5123, 0.4871, 0.2, 3.0)}, RigiditySettings{});
+    Material m(g, 1.0, 0.01);
+    ps.fill_density(g, m);
+    double mass = 0;
+    for (int j = 0; j < g.ny(); ++j)
+      for (int i = 0; i <= g.nx(); ++i) mass += (m.rho_u(i, j) - 1.0) * g.u_volume(i, j);
+    const double err = std::abs(mass / 2.0 - std::numbers::pi * 0.04) / (std::numbers::pi * 0.04);
+    BOOST_TEST_MESSAGE("n " << n << ": discrete mass error " << err);
+    // phi is exact per control volume; the only error is the staggered
+    // volumes at the boundary cells (the u-cells tile the domain except the
+    // half cells at the ends): the total is exact up to round-off here since
+    // the disc is far from the walls. 1e-12: round-off of n^2 terms.
+    BOOST_TEST(err < 1e-12);
+    prev = err;
+  }
+  (void)prev;
+}
+
+BOOST_AUTO_TEST_CASE(sedimenting_disc_keeps_eq_3_8_and_symmetry) {
+  // A disc (rho_P = 1.5) released in a closed 1 x 2 box, mu = 0.1, g = -10:
+  // Re ~ 1; 40 steps.
+  const Grid g(make_axis(0.0, {{1.0, 32, 1.0}}), make_axis(0.0, {{2.0, 64, 1.0}}), Geometry::planar);
+  Material m(g, 1.0, 0.1);
+  m.gravity2 = -10.0;
+  SimpleSettings set;
+  set.simplec = true;
+  // The DLM outer iterations converge only linearly, at ~0.98 per iteration
+  // here (measured; the pressure correction undoes most of each force
+  // increment on the faces the particle partly covers): 50 iterations leave
+  // residuals ~1e-4, and v differs by 4e-4 relative from 400 iterations per
+  // step. What is asserted below holds at any iteration count.
+  SimpleSolver solver(g, Boundary::cavity(0.0), m, set, 0.1, {disc(0.5, 1.4, 0.125, 1.5)});
+  FlowState s(g);
+  const double weight = (1.5 - 1.0) * std::numbers::pi * 0.125 * 0.125 * 10.0;
+  double worst_hold = 0, worst_x = 0;
+  int unconverged = 0;
+  long outer = 0;
+  for (int k = 0; k < 40; ++k) {
+    const StepReport r = solver.step(s, 0.005);
+    if (!r.converged) ++unconverged;
+    outer += r.outer;
+    const ParticleState& p = solver.particles().particles()[0];
+    worst_hold = std::max({worst_hold, std::abs(p.hold1) / weight, std::abs(p.hold2) / weight});
+    worst_x = std::max(worst_x, std::abs(p.c1 - 0.5));
+  }
+  const ParticleState& p = solver.particles().particles()[0];
+  BOOST_TEST_MESSAGE("sedimenting disc: v = " << p.u2 << ", y = " << p.c2 << ", max |sum F| / weight = " << worst_hold
+                                              << ", max |x - 0.5| = " << worst_x << ", unconverged steps "
+                                              << unconverged << ", outer iterations per step " << outer / 40);
+  // Eq 3.8 holds per increment to round-off (previous test); over 40 steps
+  // of ~10 increments the sum stays at round-off relative to the weight.
+  BOOST_TEST(worst_hold < 1e-10);
+  // The box and the release are mirror-symmetric about x = 0.5; the solver's
+  // sweeps are not, so x drifts at the SIMPLE tolerance level only.
+  BOOST_TEST(worst_x < 1e-6);
+  BOOST_TEST(p.u2 < 0.0);  // it falls
+  BOOST_TEST(p.c2 < 1.4);
+}
+
+BOOST_AUTO_TEST_CASE(resume_with_a_particle_is_bit_identical) {
+  const fs::path dir = fs::temp_directory_path() / ("bk-particles-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto write_case = [&](const std::string& name, double t_end) {
+    std::ofstream f(dir / name);
+    f << "units = \"CGS\"\n[grid]\ngeometry = \"planar\"\n[grid.x]\nsegments = [{length = 1.0, cells = 16}]\n"
+         "[grid.y]\nsegments = [{length = 2.0, cells = 32}]\n[fluid]\ndensity = 1.0\nviscosity = 0.1\n"
+         "[boundary.west]\nkind = \"wall\"\n[boundary.east]\nkind = \"wall\"\n[boundary.south]\nkind = \"wall\"\n"
+         "[boundary.north]\nkind = \"wall\"\n[time]\ndt = 0.005\nt_end = "
+      << t_end << "\n[simple]\nsimplec = true\nu_ref = 0.1\n[gravity]\ny = -10.0\n[output]\ncheckpoint = 10\n"
+                  "[[particle]]\nradius = 0.15\ndensity = 1.5\nx = 0.47\ny = 1.4\n";
+  };
+  write_case("full.toml", 0.2);
+  write_case("part.toml", 0.1);
+  RunOptions o;
+  o.quiet = true;
+  o.out = dir / "full";
+  run_case(load_case(dir / "full.toml"), o);
+  o.out = dir / "part";
+  run_case(load_case(dir / "part.toml"), o);
+  write_case("part.toml", 0.2);
+  o.resume = true;
+  run_case(load_case(dir / "part.toml"), o);
+  auto body = [](const fs::path& f) {  // the rows, without the comment lines (they name the case file)
+    std::ifstream in(f);
+    std::string line, out;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') out += line + "\n";
+    return out;
+  };
+  const std::string a = body(dir / "full" / "timeseries.csv"), b = body(dir / "part" / "timeseries.csv");
+  BOOST_TEST(!a.empty());
+  // Deterministic arithmetic on restored bits (%.17g rows): identical text.
+  BOOST_TEST(a == b);
+  BOOST_TEST(a.find("p1_fy") != std::string::npos);
+  fs::remove_all(dir);
+}
