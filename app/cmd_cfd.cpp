@@ -1,5 +1,8 @@
 // `bouncekit cfd CASE.toml --out DIR [--resume]`: a CFD run from a case file (cfd/run.hpp).
+#include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <memory>
 
 #include "bouncekit/cfd/case.hpp"
@@ -18,7 +21,7 @@ struct CfdOptions {
 
 Runner add_cfd(CLI::App& app) {
   auto o = std::make_shared<CfdOptions>();
-  auto* cmd = app.add_subcommand("cfd", "run a CFD case file (DLM/SIMPLE solver; flows without particles so far)");
+  auto* cmd = app.add_subcommand("cfd", "run a CFD case file (DLM/SIMPLE solver with rigid particles)");
   cmd->add_option("case", o->case_file, "case file (TOML), e.g. verify/cases/cavity-re100.toml")->required();
   cmd->add_option("--out", o->out, "output directory (created if needed)")->required();
   cmd->add_flag("--resume", o->resume, "continue from DIR/checkpoint.bkc (same case; t_end/max_steps may grow)");
@@ -35,6 +38,49 @@ Runner add_cfd(CLI::App& app) {
               << ", max continuity residual " << fmt_g(r.max_continuity, 3) << "; summary in " << r.summary_file
               << "\n";
     return c.steady && !r.converged ? 1 : 0;
+  };
+}
+
+// `bouncekit bench-cfd CASE.toml --steps N`: the cost of a CFD case (issue 3
+// performance item; default the paper's §5.1 sedimentation at its resolution).
+// Runs N steps through the same run_case as `bouncekit cfd` (so the moving
+// frame and every output are included) and prints the median cost per step,
+// the cost per cell per SIMPLE outer iteration, the breakdown between
+// momentum, p', rigidity and I/O, and the wall time to t = 1 extrapolated
+// from the median step.
+Runner add_bench_cfd(CLI::App& app) {
+  auto o = std::make_shared<CfdOptions>();
+  auto steps = std::make_shared<long>(50);
+  o->case_file = "verify/cases/feng-sedimentation.toml";
+  o->out = "bench-cfd";
+  auto* cmd = app.add_subcommand("bench-cfd", "benchmark: cost per step and per cell per SIMPLE iteration of a CFD case");
+  cmd->add_option("case", o->case_file, "case file (default: verify/cases/feng-sedimentation.toml, paper §5.1)");
+  cmd->add_option("--steps", *steps, "time steps to run (default 50)")->check(CLI::Range(1L, 100000000L));
+  cmd->add_option("--out", o->out, "output directory (default bench-cfd)");
+  return [o, steps] {
+    cfd::CfdCase c = cfd::load_case(o->case_file);
+    c.max_steps = *steps;
+    cfd::RunOptions opt;
+    opt.out = o->out;
+    opt.quiet = true;
+    cfd::run_case(c, opt);
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(opt.out / "summary.json"));
+    const auto& tm = j["timings_s"];
+    const double total = tm["steps_total"].get<double>(), io = tm["io"].get<double>();
+    const double mom = tm["momentum"].get<double>(), pre = tm["pressure"].get<double>(),
+                 rig = tm.value("rigidity", 0.0);
+    const long outer = j["outer_iterations_total"].get<long>(), n = j["steps"].get<long>();
+    const double med = j.value("median_step_seconds", 0.0), dt = j["last_dt"].get<double>();
+    std::printf("bench-cfd %s: %ld cells, %ld steps, %.1f outer iterations per step\n", o->case_file.c_str(),
+                j["cells"].get<long>(), n, double(outer) / double(n));
+    std::printf("  median step %.4f s; %.3f us per cell per outer iteration\n", med,
+                j["us_per_cell_per_outer_iteration"].get<double>());
+    std::printf("  breakdown of %.2f s in steps: momentum %.1f%%, p' %.1f%%, rigidity %.1f%%, other %.1f%%; I/O %.2f s; "
+                "p' factorisation %.3f s (once)\n",
+                total, 100 * mom / total, 100 * pre / total, 100 * rig / total, 100 * (total - mom - pre - rig) / total,
+                io, tm["pressure_factorisation"].get<double>());
+    std::printf("  wall time to t = 1 at dt = %g: %.0f s (median step x %.0f steps)\n", dt, med / dt, 1.0 / dt);
+    return 0;
   };
 }
 

@@ -16,6 +16,7 @@ Runner add_verify(CLI::App& app);
 Runner add_report(CLI::App& app);
 Runner add_bench(CLI::App& app);
 Runner add_cfd(CLI::App& app);
+Runner add_bench_cfd(CLI::App& app);
 Runner add_infer_roughness(CLI::App& app);
 Runner add_ehd(CLI::App& app);
 

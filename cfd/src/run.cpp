@@ -154,6 +154,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   }
   VtkSeries vtk(opt.out, "fields");
   Totals tot;
+  std::vector<double> step_seconds;  // this invocation's steps, for the median cost per step
   long resumed_from = -1;
   if (opt.resume) {
     if (!fs::exists(ckpt_file)) throw InputError(ckpt_file.string() + ": no checkpoint to resume from");
@@ -314,6 +315,11 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
                       {"steps_total", tot.s_step},
                       {"io", tot.s_io},
                       {"this_invocation_wall", since(t_run)}};
+    if (!step_seconds.empty()) {
+      std::vector<double> t = step_seconds;
+      std::nth_element(t.begin(), t.begin() + long(t.size() / 2), t.end());
+      j["median_step_seconds"] = t[t.size() / 2];
+    }
     j["us_per_cell_per_outer_iteration"] =
         tot.outer > 0 ? 1e6 * tot.s_step / (double(g.cells()) * double(tot.outer)) : 0.0;
     j["vtk_frames"] = vtk.frames().size();
@@ -369,6 +375,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       throw NumericalError(msg);
     }
     tot.s_step += since(t0);
+    step_seconds.push_back(since(t0));
     tot.s_momentum += sr.seconds_momentum;
     tot.s_pressure += sr.seconds_pressure;
     tot.s_rigidity += sr.seconds_rigidity;
