@@ -22,7 +22,7 @@ void RigiditySettings::validate() const {
 ParticleSystem::ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, std::vector<ParticleSpec> specs,
                                RigiditySettings set)
     : geometry_(g.geometry()), bc_(bc), lo1_(g.x().lo()), hi1_(g.x().hi()), lo2_(g.y().lo()), hi2_(g.y().hi()),
-      rho_f_(rho_f), set_(set), phi_cell_(g) {
+      rho_f_(rho_f), set_(set), phi_cell_(g), gu_(g), gv_(g) {
   set_.validate();
   const bool axi = geometry_ == Geometry::axisymmetric;
   const double pi = std::numbers::pi;
@@ -139,24 +139,26 @@ void ParticleSystem::begin_step() {
 
 // Eq 3.7 as the weighted least-squares rigid fit (see the header).
 void ParticleSystem::rigid_fit(const XFaceField& a, const YFaceField& b, std::size_t k, double& U1, double& U2,
-                               double& W) const {
+                               double& W, const Material* by_density) const {
   const Cover& c = cover_[k];
   double wu = 0, wv = 0, su = 0, sv = 0, wu_d2 = 0, wv_d1 = 0, i2 = 0, mom = 0;
   for (const Entry& e : c.u) {
     const double u = a(e.i, e.j);
-    wu += e.w;
-    su += e.w * u;
-    wu_d2 += e.w * e.d2;
-    i2 += e.w * e.d2 * e.d2;
-    mom -= e.w * e.d2 * u;
+    const double w = by_density ? e.w / e.phi * by_density->rho_u(e.i, e.j) : e.w;
+    wu += w;
+    su += w * u;
+    wu_d2 += w * e.d2;
+    i2 += w * e.d2 * e.d2;
+    mom -= w * e.d2 * u;
   }
   for (const Entry& e : c.v) {
     const double v = b(e.i, e.j);
-    wv += e.w;
-    sv += e.w * v;
-    wv_d1 += e.w * e.d1;
-    i2 += e.w * e.d1 * e.d1;
-    mom += e.w * e.d1 * v;
+    const double w = by_density ? e.w / e.phi * by_density->rho_v(e.i, e.j) : e.w;
+    wv += w;
+    sv += w * v;
+    wv_d1 += w * e.d1;
+    i2 += w * e.d1 * e.d1;
+    mom += w * e.d1 * v;
   }
   if (!(wu > 0)) throw NumericalError("particle " + std::to_string(k + 1) + ": covers no u-face (smaller than a cell?)");
   if (geometry_ == Geometry::axisymmetric) {
@@ -191,17 +193,23 @@ double ParticleSystem::rigidify(const Grid& g, const MomentumResult& mr, const M
       den += e.w;
     }
     const double C = set_.relaxation * num / den;
-    const double rc = C * p.spec.density;
+    // The increment: C rho (u_P - u) on every covered face (see the header: eq
+    // 3.3's C rho_P phi (u_P - u) divided by phi, the same fixed point), made
+    // zero-sum for a free particle by removing its rho dV-weighted rigid part.
     for (const Entry& e : c.u) {
       const double du = rigid_u(p, e.d2) - s.u(e.i, e.j);
       residual = std::max(residual, e.phi * std::abs(du));
-      s.fx(e.i, e.j) += rc * e.phi * du;
+      gu_(e.i, e.j) = du;
     }
     for (const Entry& e : c.v) {
       const double dv = rigid_v(p, e.d1) - s.v(e.i, e.j);
       residual = std::max(residual, e.phi * std::abs(dv));
-      s.fy(e.i, e.j) += rc * e.phi * dv;
+      gv_(e.i, e.j) = dv;
     }
+    double G1 = 0, G2 = 0, GW = 0;
+    if (p.spec.motion == Motion::free) rigid_fit(gu_, gv_, k, G1, G2, GW, &m);
+    for (const Entry& e : c.u) s.fx(e.i, e.j) += C * m.rho_u(e.i, e.j) * (gu_(e.i, e.j) - (G1 - GW * e.d2));
+    for (const Entry& e : c.v) s.fy(e.i, e.j) += C * m.rho_v(e.i, e.j) * (gv_(e.i, e.j) - (G2 + GW * e.d1));
   }
   if (bc_.periodic1())
     for (int j = 0; j < g.ny(); ++j) s.fx(g.nx(), j) = s.fx(0, j);

@@ -140,11 +140,12 @@ BOOST_AUTO_TEST_CASE(sedimenting_disc_keeps_eq_3_8_and_symmetry) {
   m.gravity2 = -10.0;
   SimpleSettings set;
   set.simplec = true;
-  // The DLM outer iterations converge only linearly, at ~0.98 per iteration
-  // here (measured; the pressure correction undoes most of each force
-  // increment on the faces the particle partly covers): 50 iterations leave
-  // residuals ~1e-4, and v differs by 4e-4 relative from 400 iterations per
-  // step. What is asserted below holds at any iteration count.
+  // Measured: 38 outer iterations per step at relaxation 1 (27 at 1.5), all
+  // steps converged; the same v to 7 digits at both (the fixed point does
+  // not depend on it). The phi-weighted increment of eq 3.3 as written
+  // crawled at ~0.98 per iteration on the rim faces and ended 6% off in v
+  // after 50 iterations per step.
+  set.rigidity.relaxation = 1.0;
   SimpleSolver solver(g, Boundary::cavity(0.0), m, set, 0.1, {disc(0.5, 1.4, 0.125, 1.5)});
   FlowState s(g);
   const double weight = (1.5 - 1.0) * std::numbers::pi * 0.125 * 0.125 * 10.0;
@@ -167,10 +168,12 @@ BOOST_AUTO_TEST_CASE(sedimenting_disc_keeps_eq_3_8_and_symmetry) {
   // of ~10 increments the sum stays at round-off relative to the weight.
   BOOST_TEST(worst_hold < 1e-10);
   // The box and the release are mirror-symmetric about x = 0.5; the solver's
-  // sweeps are not, so x drifts at the SIMPLE tolerance level only.
-  BOOST_TEST(worst_x < 1e-6);
+  // line sweeps are not, so x drifts at the outer tolerance level (1e-6 of
+  // u_ref per step, 40 steps: measured 3.5e-6).
+  BOOST_TEST(worst_x < 1e-5);
   BOOST_TEST(p.u2 < 0.0);  // it falls
   BOOST_TEST(p.c2 < 1.4);
+  BOOST_TEST(unconverged == 0);  // relaxation 1: every step converges (measured 38 iterations per step)
 }
 
 BOOST_AUTO_TEST_CASE(resume_with_a_particle_is_bit_identical) {

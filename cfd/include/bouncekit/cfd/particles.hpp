@@ -15,17 +15,21 @@
 // iteration, the mean a_P / (rho V) of the momentum equations on its faces
 // times `relaxation`: then one iteration moves u most of the way to u_R
 // whether inertia or viscosity dominates a_P.
+// Convergence: u_R - u = phi (u_P - u), so the fixed point u = u_R is u = u_P
+// on every face with phi > 0, but a rim face with small phi would approach it
+// only by a factor (1 - relaxation phi) per iteration (measured ~0.98 per
+// outer iteration on a settling disc). The increment used is therefore eq
+// 3.3's divided by phi, C rho (u_P - u) with rho the face density: the same
+// fixed point, reached at one rate on every face. For a free particle its
+// rho dV-weighted rigid part is removed, so each increment still has zero net
+// force and torque (eq 3.8) to round-off.
 //
 // Eq 3.7 discretely: U_P and omega are the least-squares rigid fit of the
 // face velocities with weights w = phi dV (rho_P is uniform in a particle),
 //   min sum_u-faces w (u - U1 + omega dy)^2 + sum_v-faces w (v - U2 - omega dx)^2,
 // a 3x3 system in planar runs (U1, U2, omega) and the weighted mean of u in
-// axisymmetric runs (a sphere on the axis has U2 = 0 and omega = 0). Its
-// normal equations are exactly sum w (u - u_P) = 0 and sum w r x (u - u_P) = 0,
-// and since each force increment is C rho_P phi (u_P - u) with one C, the
-// increment's net force and torque on a free particle are zero at every
-// iteration (eq 3.8), to round-off. At convergence u = u_R, i.e. u = u_P on
-// every face with phi > 0.
+// axisymmetric runs (a sphere on the axis has U2 = 0 and omega = 0). At
+// convergence u = u_R, i.e. u = u_P on every face with phi > 0.
 //
 // Motions: `free` (eq 3.7), `prescribed` (u_P given: a body held still or
 // towed at a fixed velocity; then sum F dV is the force holding it).
@@ -127,7 +131,9 @@ class ParticleSystem {
   void compute_cover(const Grid& g, std::size_t k);
   void refresh_cell_fraction(const Grid& g);
   // Eq 3.7's fit of the face values a(i, j) (x-faces), b(i, j) (y-faces), divided by `scale` face-wise if given.
-  void rigid_fit(const XFaceField& a, const YFaceField& b, std::size_t k, double& U1, double& U2, double& W) const;
+  // Weights phi dV (eq 3.7), or rho dV of the whole face (by_density: the zero-sum projection of an increment).
+  void rigid_fit(const XFaceField& a, const YFaceField& b, std::size_t k, double& U1, double& U2, double& W,
+                 const Material* by_density = nullptr) const;
   void rigid_fit(const FlowState& s, std::size_t k, double& U1, double& U2, double& W) const {
     rigid_fit(s.u, s.v, k, U1, U2, W);
   }
@@ -142,6 +148,8 @@ class ParticleSystem {
   std::vector<Cover> cover_;
   std::vector<double> u1_old_, u2_old_, om_old_;
   CellField phi_cell_;
+  XFaceField gu_;  // scratch: the increment's velocity part on the covered faces
+  YFaceField gv_;
 };
 
 }  // namespace bouncekit::cfd
