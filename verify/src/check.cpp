@@ -90,6 +90,10 @@ const std::vector<Check>& all_checks() {
        check_cfd_mms_planar},
       {"cfd-mms-axi", "Order of accuracy, manufactured axisymmetric Stokes flow in a periodic pipe (CFD core)",
        check_cfd_mms_axi},
+      {"cfd-cylinder-re20", "Fixed cylinder Re 20: C_D against Dennis & Chang 1970 (CFD core, DLM body held still)",
+       check_cfd_cylinder_re20},
+      {"cfd-cylinder-re40", "Fixed cylinder Re 40: C_D and recirculation length against Dennis & Chang 1970 (CFD core, DLM)",
+       check_cfd_cylinder_re40},
   };
   return checks;
 }

@@ -91,5 +91,7 @@ CheckResult check_cfd_cavity_re100(const CheckContext&);
 CheckResult check_cfd_cavity_re1000(const CheckContext&);
 CheckResult check_cfd_mms_planar(const CheckContext&);
 CheckResult check_cfd_mms_axi(const CheckContext&);
+CheckResult check_cfd_cylinder_re20(const CheckContext&);
+CheckResult check_cfd_cylinder_re40(const CheckContext&);
 
 }  // namespace bouncekit::verify
