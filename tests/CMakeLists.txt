@@ -97,7 +97,10 @@ foreach(check brenner added-mass roughness-log legendre added-mass-exact history
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()
+# The cylinder checks march ~50k cells to a steady state: ~66 s of one core at
+# Re 40 when idle (measured), more under load.
+set_tests_properties(validation.verify.cfd-cylinder-re20 validation.verify.cfd-cylinder-re40 PROPERTIES TIMEOUT 400)
 # The report (the README's main job) is written and says every check passed.
 add_test(NAME validation.report COMMAND bouncekit report --out ${CMAKE_BINARY_DIR}/test-report)
-set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 300
+set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "every check passed")

@@ -6,9 +6,12 @@
 // rho = 1, mu = 1/Re; uniform inflow on the west, outflow on the east, walls
 // sliding at U on the north and south; a fine uniform band around the
 // cylinder and the near wake, geometric growth outside), time-marched to a
-// steady state. --full halves the fine cell width (the band and the growth
-// stay). The march starts from the uniform stream
-// (the case file, run by `bouncekit cfd`, starts from rest). Measured:
+// steady state. The quick default runs the case file's grid (fine h = d/40:
+// at d/20 C_D is within tolerance but L/d at Re 40 is 2.14, 3% short of the
+// band); --full halves the fine cell width to d/80 (the band and the growth
+// stay; not yet measured). The march starts from the
+// uniform stream (the case file, run by `bouncekit cfd`, starts from rest).
+// Measured:
 //  - C_D = F_x / (rho U^2 d / 2), F the hydrodynamic force per unit length
 //    on the held body (minus the integrated rigidity force);
 //  - C_L (reported, 0 by symmetry);
@@ -18,8 +21,10 @@
 //  - the continuity residual after the last step (direct p' solve: round-off).
 // Tolerances (issue 3): C_D within 5% of 2.05 (Re 20) and 1.52 (Re 40), L/d in
 // [2.2, 2.35] at Re 40. The DLM makes every face with phi > 0 rigid, so the
-// effective body is up to h/2 larger than the cylinder: C_D and L converge
-// from above at first order in h (measured in the case files' headers).
+// effective body is up to h/2 larger than the cylinder. Measured at Re 40
+// (case-file headers): the blockage dominates the error at d/20 (C_D 1.602 /
+// 1.533 / 1.506 with the side walls at 10 / 20 / 40 d), and refining d/20 ->
+// d/40 raised L/d 2.13 -> 2.23 (walls at 10 d) while C_D moved by ~1%.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -122,6 +127,7 @@ CylinderRun run_cylinder(const std::filesystem::path& file, double refine) {
 CheckResult cylinder_check(const CheckContext& ctx, int re, double cd_ref) {
   const std::filesystem::path file =
       std::filesystem::path(BOUNCEKIT_CASES_DIR) / ("cylinder-re" + std::to_string(re) + ".toml");
+  // Quick: the case file's grid (h = d/40, ~66 s on one core at Re 40); --full: h = d/80.
   const double refine = ctx.full ? 2.0 : 1.0;
   const CylinderRun r = run_cylinder(file, refine);
   CheckResult res;
