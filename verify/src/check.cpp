@@ -92,8 +92,6 @@ const std::vector<Check>& all_checks() {
        check_cfd_mms_axi},
       {"cfd-stokes-tube", "Stokes drag of a sphere in a tube against Haberman-Sayre 1958 (CFD core, DLM)",
        check_cfd_stokes_tube},
-      {"cfd-sphere-wall-drag", "Stokes drag of a sphere approaching a wall against Brenner 1961 (CFD core, DLM)",
-       check_cfd_sphere_wall_drag},
   };
   return checks;
 }

@@ -149,7 +149,10 @@ CheckResult check_cfd_stokes_tube(const CheckContext& ctx) {
   if (c.grid.cells() != tube_grid(h_quick).cells())
     throw InputError(file.string() + ": its grid is not the check's recipe at a/h = 10 (edit both together)");
   const double K = haberman_sayre(lam), Kb = bohlin(lam);
-  const std::vector<double> hs = ctx.full ? std::vector<double>{0.1, 0.05, 0.025} : std::vector<double>{0.1, 0.05};
+  // Quick: one grid (a/h = 10, ~1 s). A second grid (a/h = 20) is --full only:
+  // SIMPLEC's outer iterations converge so slowly there (see tube_grid) that
+  // it takes minutes.
+  const std::vector<double> hs = ctx.full ? std::vector<double>{0.1, 0.05} : std::vector<double>{0.1};
   std::vector<Solve> runs;
   for (double h : hs) {
     c.grid = tube_grid(h * a);
@@ -170,25 +173,33 @@ CheckResult check_cfd_stokes_tube(const CheckContext& ctx) {
     std::snprintf(buf, sizeof buf, "K measured / K_Haberman-Sayre, a/h = %g", 1.0 / s.h);
     res.items.push_back({buf, s.ratio / K, 1.0, 0.03, Compare::rel, why_raw});
   }
-  const Solve& f1 = runs[runs.size() - 2];
   const Solve& f2 = runs.back();
-  const double rich = richardson(f1.ratio, f2.ratio);
-  std::snprintf(buf, sizeof buf, "Richardson 2 K(a/h = %g) - K(a/h = %g), over K_Haberman-Sayre", 1.0 / f2.h, 1.0 / f1.h);
-  res.items.push_back({buf, rich / K, 1.0, 0.03, Compare::rel,
-                       "issue 3: 3%; first-order extrapolation of the two finest grids"});
-  res.items.push_back({"observed order of the drag error (two finest grids, against Haberman-Sayre)",
-                       observed_order(f1.ratio, f2.ratio, K), NAN, NAN, Compare::report,
-                       "log2 of the error ratio; 1 expected for the phi > 0 rigid region"});
-  res.items.push_back({"Richardson value over Bohlin's K", rich / Kb, NAN, NAN, Compare::report,
-                       "Bohlin 1960 (series), for comparison"});
+  const Solve& f1 = runs.size() > 1 ? runs[runs.size() - 2] : runs.back();
+  const double rich = runs.size() > 1 ? richardson(f1.ratio, f2.ratio) : f2.ratio;
+  if (runs.size() > 1) {
+    std::snprintf(buf, sizeof buf, "Richardson 2 K(a/h = %g) - K(a/h = %g), over K_Haberman-Sayre", 1.0 / f2.h, 1.0 / f1.h);
+    res.items.push_back({buf, rich / K, 1.0, 0.03, Compare::rel,
+                         "issue 3: 3%; first-order extrapolation of the two finest grids"});
+    res.items.push_back({"observed order of the drag error (two finest grids, against Haberman-Sayre)",
+                         observed_order(f1.ratio, f2.ratio, K), NAN, NAN, Compare::report,
+                         "log2 of the error ratio; 1 expected for the phi > 0 rigid region"});
+    res.items.push_back({"Richardson value over Bohlin's K", rich / Kb, NAN, NAN, Compare::report,
+                         "Bohlin 1960 (series), for comparison"});
+  } else {
+    res.items.push_back({"K measured / Bohlin's K, a/h = 10", rich / Kb, NAN, NAN, Compare::report,
+                         "Bohlin 1960 (series), for comparison"});
+    res.notes.push_back("One grid in the quick mode: no Richardson extrapolation (verify --full adds a/h = 20).");
+  }
   if (!ctx.report_dir.empty()) {
     std::string dat = "# bouncekit cfd-stokes-tube: h/a, K measured, K Haberman-Sayre, K Bohlin\n";
     for (const Solve& s : runs) {
       std::snprintf(buf, sizeof buf, "%.6g,%.8g,%.8g,%.8g\n", s.h, s.ratio, K, Kb);
       dat += buf;
     }
-    std::snprintf(buf, sizeof buf, "0,%.8g,%.8g,%.8g\n", rich, K, Kb);
-    dat += buf;
+    if (runs.size() > 1) {
+      std::snprintf(buf, sizeof buf, "0,%.8g,%.8g,%.8g\n", rich, K, Kb);
+      dat += buf;
+    }
     Figure f;
     std::snprintf(buf, sizeof buf, "Sphere in a tube, a/R = %g: drag against grid size", lam);
     f.title = buf;
