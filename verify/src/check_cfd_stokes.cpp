@@ -18,11 +18,19 @@
 //
 // The DLM rigid region is every face with phi > 0 (the rigidity iteration
 // converges to u = u_P there), so the discrete body is larger than the sphere
-// by up to half a cell: the drag converges at first order in h/a, from above.
-// Each check therefore solves on two grids (fine cell h and h/2) and compares
-// the Richardson extrapolation 2 F(h/2) - F(h) with the theory; both raw values
-// are reported next to it, and the observed convergence (the ratio of the
-// raw errors) is reported.
+// by up to half a cell: the drag is expected to converge at first order in
+// h/a, from above. --full solves on two grids (fine cell h and h/2) and
+// compares the Richardson extrapolation 2 F(h/2) - F(h) with the theory as
+// well; both raw values are reported, and the observed order.
+//
+// Status (measured, see the lead's notes in the commit): the SIMPLEC outer
+// iterations converge in ~300 iterations at a/h = 10 but need > 20000 at
+// a/h = 20 (the per-iteration contraction rises to ~0.9999 whatever the
+// under-relaxation, sweeps, dt or DLM relaxation), and the march's stopping
+// test max |du| / dt < tol is then met long before the drag is converged. So
+// the quick tube check is one grid, and cfd-sphere-wall-drag (which needs
+// h <= 0.04 a in the gap and a domain 10-15 a wide) is written but not
+// registered in all_checks(): its solves do not finish in an affordable time.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
