@@ -107,13 +107,12 @@ Solve solve_steady(const CfdCase& c, double h) {
 // ---- the tube ---------------------------------------------------------------
 // Grid recipe (the case file spells out the quick one): z in [-10, 10] with a
 // uniform band of cells h over |z| < 1.3 growing by 1.1 up to 4h; r in [0, 4]
-// uniform h up to r = 1.3, then growing by 1.05 up to 2h. The ratio of the
-// largest to the smallest cell stays fixed when h is refined: SIMPLEC's
-// velocity-correction scale is one scalar, the largest rho V / (a_P - sum a_nb)
-// ~ h_max^2 / mu (simple.cpp), so the pressure in the fine cells is corrected
-// by (h / h_max)^2 of the full step per outer iteration. Measured at a/h = 20:
-// with h_max = 0.4 (ratio 8) the run needed 24450 outer iterations and was still
-// drifting when max |du| / dt fell below 1e-6.
+// uniform h up to r = 1.3, then growing by 1.05 up to 2h (the quick grid is
+// the lead's: h_max = 0.4 in z). Keeping h_max / h fixed does not speed up the
+// fine grid: measured at a/h = 20, h_max = 0.4 and h_max = 0.2 both took 815
+// steps, 24450 outer iterations (every step at max_outer), K/K_HS = 1.0186
+// and 1.0189 -- above the a/h = 10 value 1.0159, i.e. not converged or not
+// monotone in h.
 Grid tube_grid(double h) {
   return Grid(make_refined_axis(-10.0, 10.0, 0.0, 2.6, h, 4 * h, 1.1),
               make_refined_axis(0.0, 4.0, 0.0, 2.6, h, 2 * h, 1.05), Geometry::axisymmetric);
