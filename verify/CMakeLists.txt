@@ -15,6 +15,7 @@ add_library(bouncekit_verify
   src/mms.cpp
   src/check_cfd_mms.cpp
   src/check_cfd_cylinder.cpp
+  src/check_cfd_stokes.cpp
   src/figures.cpp
   src/report.cpp)
 target_include_directories(bouncekit_verify PUBLIC include)

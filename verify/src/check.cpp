@@ -94,6 +94,8 @@ const std::vector<Check>& all_checks() {
        check_cfd_cylinder_re20},
       {"cfd-cylinder-re40", "Fixed cylinder Re 40: C_D and recirculation length against Dennis & Chang 1970 (CFD core, DLM)",
        check_cfd_cylinder_re40},
+      {"cfd-stokes-tube", "Stokes drag of a sphere in a tube against Haberman-Sayre 1958 (CFD core, DLM)",
+       check_cfd_stokes_tube},
   };
   return checks;
 }

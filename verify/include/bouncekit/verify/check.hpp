@@ -93,5 +93,7 @@ CheckResult check_cfd_mms_planar(const CheckContext&);
 CheckResult check_cfd_mms_axi(const CheckContext&);
 CheckResult check_cfd_cylinder_re20(const CheckContext&);
 CheckResult check_cfd_cylinder_re40(const CheckContext&);
+CheckResult check_cfd_stokes_tube(const CheckContext&);
+CheckResult check_cfd_sphere_wall_drag(const CheckContext&);
 
 }  // namespace bouncekit::verify
