@@ -51,6 +51,7 @@ ParticleSystem::ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, 
   cover_.resize(p_.size());
   for (std::size_t k = 0; k < p_.size(); ++k) compute_cover(g, k);
   refresh_cell_fraction(g);
+  left_ = cover_;
   for (std::size_t k = 0; k < p_.size(); ++k) {
     p_[k].gap = gap_of(k);
     if (p_[k].gap < 0) throw InputError("particle " + std::to_string(k + 1) + ": overlaps another particle");
@@ -172,6 +173,72 @@ void ParticleSystem::rigid_fit(const FlowState& s, std::size_t k, double& U1, do
   W = x[2];
 }
 
+// After the particles moved (end_step; called by SimpleSolver::step, so the
+// checkpointed F is the reconciled one), the carried-over force F* of the
+// next step's first iteration is made consistent with the new covers:
+//  - faces that left every cover are set to F = 0 (otherwise the force of
+//    the particle's rim stays behind in the fluid, for ever);
+//  - for a free particle, the net force and torque of F* over its new cover
+//    are removed by adding phi (a + b x r) (the same phi-weighted 3x3 system as
+//    the rigid fit), so eq 3.8 holds again. The increments of rigidify()
+//    have zero net force and torque, but the faces leaving the cover take
+//    their F with them and new faces enter with F = 0: without this the sum
+//    drifts step by step (measured: a settling disc held by 30 % of its
+//    buoyant weight after 80 steps, falling at half its terminal velocity).
+void ParticleSystem::reconcile_force(const Grid& g, FlowState& s) {
+  const int nx = g.nx(), ny = g.ny();
+  std::vector<char> in_u(std::size_t(nx + 1) * std::size_t(ny), 0), in_v(std::size_t(nx) * std::size_t(ny + 1), 0);
+  for (const Cover& c : cover_) {
+    for (const Entry& e : c.u) in_u[std::size_t(e.j) * std::size_t(nx + 1) + std::size_t(e.i)] = 1;
+    for (const Entry& e : c.v) in_v[std::size_t(e.j) * std::size_t(nx) + std::size_t(e.i)] = 1;
+  }
+  for (const Cover& c : left_) {
+    for (const Entry& e : c.u)
+      if (!in_u[std::size_t(e.j) * std::size_t(nx + 1) + std::size_t(e.i)]) s.fx(e.i, e.j) = 0;
+    for (const Entry& e : c.v)
+      if (!in_v[std::size_t(e.j) * std::size_t(nx) + std::size_t(e.i)]) s.fy(e.i, e.j) = 0;
+  }
+  const bool axi = geometry_ == Geometry::axisymmetric;
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    if (p_[k].spec.motion != Motion::free || !p_[k].spec.moves) continue;
+    const Cover& c = cover_[k];
+    double h1 = 0, h2 = 0, ht = 0, wu = 0, wv = 0, wu_d2 = 0, wv_d1 = 0, i2 = 0;
+    for (const Entry& e : c.u) {
+      const double f = s.fx(e.i, e.j) * g.u_volume(e.i, e.j), w = e.phi * g.u_volume(e.i, e.j);
+      h1 += f;
+      ht -= e.d2 * f;
+      wu += w;
+      wu_d2 += w * e.d2;
+      i2 += w * e.d2 * e.d2;
+    }
+    for (const Entry& e : c.v) {
+      const double f = s.fy(e.i, e.j) * g.v_volume(e.i, e.j), w = e.phi * g.v_volume(e.i, e.j);
+      h2 += f;
+      ht += e.d1 * f;
+      wv += w;
+      wv_d1 += w * e.d1;
+      i2 += w * e.d1 * e.d1;
+    }
+    double a1 = 0, a2 = 0, b = 0;
+    if (axi) {
+      if (wu > 0) a1 = -h1 / wu;
+    } else {
+      Eigen::Matrix3d A;
+      A << wu, 0, -wu_d2, 0, wv, wv_d1, -wu_d2, wv_d1, i2;
+      const Eigen::Vector3d x = A.ldlt().solve(Eigen::Vector3d(-h1, -h2, -ht));
+      a1 = x[0];
+      a2 = x[1];
+      b = x[2];
+    }
+    for (const Entry& e : c.u) s.fx(e.i, e.j) += e.phi * (a1 - b * e.d2);
+    if (!axi)
+      for (const Entry& e : c.v) s.fy(e.i, e.j) += e.phi * (a2 + b * e.d1);
+  }
+  if (bc_.periodic1())
+    for (int j = 0; j < ny; ++j) s.fx(nx, j) = s.fx(0, j);
+  left_.clear();
+}
+
 double ParticleSystem::rigidify(const Grid& g, const MomentumResult& mr, const Material& m, double u_ref,
                                 FlowState& s) {
   double residual = 0;
@@ -242,6 +309,7 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
       p.angle += 0.5 * dt * (om_old_[k] + p.omega);
     }
   }
+  left_ = cover_;
   for (std::size_t k = 0; k < p_.size(); ++k) {
     p_[k].gap = gap_of(k);
     if (p_[k].gap <= 0)

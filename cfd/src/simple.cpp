@@ -124,6 +124,7 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
   if (!particles_.empty()) {  // update: the particles move, the density follows
     t0 = Clock::now();
     particles_.end_step(grid_, mat_, s, dt, s.t + dt);
+    particles_.reconcile_force(grid_, s);
     particles_.fill_density(grid_, mat_);
     rep.seconds_rigidity += since(t0);
   }

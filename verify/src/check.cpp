@@ -86,6 +86,8 @@ const std::vector<Check>& all_checks() {
       {"ehd-energy", "EHD collision: kinetic energy in = out + dissipated + elastic", check_ehd_energy},
       {"cfd-cavity-re100", "Lid-driven cavity Re 100 against Ghia et al. 1982 (CFD core)", check_cfd_cavity_re100},
       {"cfd-cavity-re1000", "Lid-driven cavity Re 1000 against Ghia et al. 1982 (CFD core)", check_cfd_cavity_re1000},
+      {"cfd-settling-cylinder", "Settling disc in a closed channel, Re_max 17 and 500 (Glowinski et al. 2001; DLM)",
+       check_cfd_settling_cylinder},
       {"cfd-mms-planar", "Order of accuracy, manufactured planar Stokes flow in a periodic channel (CFD core)",
        check_cfd_mms_planar},
       {"cfd-mms-axi", "Order of accuracy, manufactured axisymmetric Stokes flow in a periodic pipe (CFD core)",

@@ -104,6 +104,10 @@ class ParticleSystem {
   // the mean of U^n and U^{n+1}), phi at the new positions. NumericalError
   // if a particle leaves the domain.
   void end_step(const Grid& g, const Material& m, const FlowState& s, double dt, double t);
+  // After end_step: the rigidity force F* carried into the next step made
+  // consistent with the new covers (zero on the faces left behind; zero net
+  // force and torque on each free particle, eq 3.8). See particles.cpp.
+  void reconcile_force(const Grid& g, FlowState& s);
 
   const CellField& cell_fraction() const { return phi_cell_; }  // sum over particles (output)
 
@@ -129,6 +133,7 @@ class ParticleSystem {
   RigiditySettings set_;
   std::vector<ParticleState> p_;
   std::vector<Cover> cover_;
+  std::vector<Cover> left_;      // the covers before the last move (reconcile_force)
   std::vector<double> u1_old_, u2_old_, om_old_;
   CellField phi_cell_;
 };
