@@ -15,6 +15,7 @@ add_library(bouncekit_cfd
   src/simple.cpp
   src/steady.cpp
   src/probe.cpp
+  src/moving_frame.cpp
   src/case.cpp
   src/run.cpp)
 target_include_directories(bouncekit_cfd PUBLIC include)

@@ -93,7 +93,7 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # (the tolerances and their reasons live with each check in verify/src/).
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
               infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
-              cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi)
+              cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-feng-sedimentation)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()

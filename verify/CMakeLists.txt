@@ -14,6 +14,7 @@ add_library(bouncekit_verify
   src/check_cfd_cavity.cpp
   src/mms.cpp
   src/check_cfd_mms.cpp
+  src/check_cfd_feng.cpp
   src/figures.cpp
   src/report.cpp)
 target_include_directories(bouncekit_verify PUBLIC include)

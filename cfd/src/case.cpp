@@ -224,6 +224,25 @@ CfdCase load_case(const std::filesystem::path& file) {
     P.emplace_back("dlm.relaxation", exact(c.simple.rigidity.relaxation));
     P.emplace_back("dlm.tol", exact(c.simple.rigidity.tol));
   }
+  if (auto f = root.optional_table("frame")) {
+    FrameSpec& fr = c.frame;
+    fr.enabled = true;
+    const long n_p = long(c.particles.size());
+    if (n_p == 0) throw InputError(f->where("follow") + ": [frame] follows a particle, and the case has none");
+    fr.follow = std::size_t(f->integer("follow", 1, n_p) - 1);
+    const std::string axis = f->choice("axis", {c.grid.name1(), c.grid.name2()});
+    fr.axis = axis == c.grid.name1() ? 1 : 2;
+    fr.relaxation = f->real("relaxation", 1.0, 1e30, fr.relaxation);
+    f->reject_unknown_keys();
+    try {
+      MovingFrame(fr, c.grid, c.boundary, c.particles, c.u_ref);  // the checks
+    } catch (const InputError& e) {
+      throw InputError(f->where("axis") + ": " + e.what());
+    }
+    P.emplace_back("frame.follow", std::to_string(fr.follow + 1));
+    P.emplace_back("frame.axis", axis);
+    P.emplace_back("frame.relaxation", exact(fr.relaxation));
+  }
   root.reject_unknown_keys();
 
   std::string canon;

@@ -137,6 +137,13 @@ void ParticleSystem::begin_step() {
   }
 }
 
+void ParticleSystem::shift_velocity(int axis, double du) {
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    (axis == 1 ? p_[k].u1 : p_[k].u2) += du;
+    if (k < u1_old_.size()) (axis == 1 ? u1_old_[k] : u2_old_[k]) += du;
+  }
+}
+
 // Eq 3.7 as the weighted least-squares rigid fit (see the header).
 void ParticleSystem::rigid_fit(const FlowState& s, std::size_t k, double& U1, double& U2, double& W) const {
   const Cover& c = cover_[k];

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "bouncekit/atomic_file.hpp"
+#include "bouncekit/cfd/moving_frame.hpp"
 #include "bouncekit/cfd/steady.hpp"
 #include "bouncekit/cfd/vtk.hpp"
 #include "bouncekit/checkpoint.hpp"
@@ -134,7 +135,8 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   mat.gravity2 = c.gravity2;
   SimpleSolver solver(g, c.boundary, mat, c.simple, c.u_ref, c.particles);
   FlowState s(g);
-  solver.particles().impose_rigid_velocity(g, s);  // the particles start rigid at their initial velocity
+  solver.particles().impose_rigid_velocity(g, s);
+  MovingFrame frame(c.frame, g, c.boundary, c.particles, c.u_ref);  // disabled without [frame]  // the particles start rigid at their initial velocity
 
   TimeSeries ts({"t", "dt", "outer", "mass_residual", "continuity", "max_du_dt", "rigidity"});
   const std::size_t np = c.particles.size();
@@ -151,6 +153,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
         pk.push_back(name);
       }
     ts.add_columns(pk);
+    if (frame.enabled()) ts.add_columns({"frame_offset", "frame_velocity"});
   }
   VtkSeries vtk(opt.out, "fields");
   Totals tot;
@@ -177,6 +180,11 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       std::vector<ParticleState> ps(solver.particles().particles());
       for (std::size_t q = 0; q < np; ++q) unpack(a.data() + q * kParticleFields, ps[q]);
       solver.restore_particles(ps);
+    }
+    if (frame.enabled()) {
+      const auto& a = k.array("frame");
+      if (a.size() != 2) throw InputError(ckpt_file.string() + ": no moving-frame state");
+      frame.restore(a[0], a[1]);
     }
     s.t = k.real("t");
     s.step = long(k.integer("step"));
@@ -217,6 +225,11 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
                      "max phi|u-u_P|/u_ref; per particle k: centre, velocity, omega, hydrodynamic force without "
                      "the hydrostatic buoyancy, torque, gap to the nearest wall or particle (whole body in "
                      "axisymmetric runs)");
+  if (frame.enabled())
+    comments.push_back(std::string("moving frame (moving_frame.hpp) along ") + (c.frame.axis == 1 ? g.name1() : g.name2()) +
+                       " following particle " + std::to_string(c.frame.follow + 1) +
+                       ": the pk_* positions and velocities are lab-frame (mesh + frame_offset, mesh + "
+                       "frame_velocity along the axis); frame_offset = int V dt, frame_velocity = V of the step");
 
   const double h = std::min(g.x().min_width(), g.y().min_width());
   double u_bc = 0;
@@ -239,6 +252,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       for (std::size_t q = 0; q < np; ++q) pack(solver.particles().particles()[q], a.data() + q * kParticleFields);
       k.set("particles", a);
     }
+    if (frame.enabled()) k.set("frame", std::vector<double>{frame.offset(), frame.velocity()});
     k.set("t", s.t);
     k.set("step", std::int64_t(s.step));
     k.set("dt", tot.last_dt);
@@ -318,12 +332,21 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
         tot.outer > 0 ? 1e6 * tot.s_step / (double(g.cells()) * double(tot.outer)) : 0.0;
     j["vtk_frames"] = vtk.frames().size();
     nlohmann::json parts = nlohmann::json::array();
-    for (const ParticleState& q : solver.particles().particles())
+    for (const ParticleState& qm : solver.particles().particles()) {
+      const ParticleState q = frame.to_lab(qm);  // lab frame
       parts.push_back({{g.name1(), q.c1}, {g.name2(), q.c2}, {"u", q.u1}, {"v", q.u2}, {"omega", q.omega},
                        {std::string("f") + g.name1(), q.f1}, {std::string("f") + g.name2(), q.f2},
                        {"torque", q.torque}, {"gap", q.gap}, {"mass", q.mass}, {"radius", q.spec.radius},
                        {"motion", to_string(q.spec.motion)}});
+    }
     j["particles"] = parts;
+    if (frame.enabled())
+      j["frame"] = {{"axis", c.frame.axis == 1 ? g.name1() : g.name2()},
+                    {"follow", c.frame.follow + 1},
+                    {"offset", frame.offset()},
+                    {"velocity", frame.velocity()},
+                    {"note", "particle positions and velocities above are lab-frame (mesh + offset, mesh + velocity "
+                             "along the axis)"}};
     write_file_atomic(opt.out / "summary.json", j.dump(2) + "\n");
   };
 
@@ -352,7 +375,9 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     StepReport sr;
     const auto t0 = Clock::now();
     try {
+      frame.begin_step(solver, s, dt);  // a Galilean change of frame (no-op without [frame])
       sr = solver.step(s, dt);
+      frame.end_step(dt);
       if (!std::isfinite(sr.max_du) || !std::isfinite(sr.continuity))
         throw NumericalError("step " + std::to_string(s.step) + " at t = " + fmt_g(s.t) + ": NaN in the velocity");
     } catch (const NumericalError& e) {
@@ -380,8 +405,11 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     tot.last_dt = dt;
     if (c.steady && s.step > 1 && tot.rate < c.tol) tot.converged = true;
     std::vector<double> row{s.t, dt, double(sr.outer), sr.mass_residual, sr.continuity, tot.rate, sr.rigidity};
-    for (const ParticleState& q : solver.particles().particles())
+    for (const ParticleState& qm : solver.particles().particles()) {
+      const ParticleState q = frame.to_lab(qm);
       row.insert(row.end(), {q.c1, q.c2, q.u1, q.u2, q.omega, q.f1, q.f2, q.torque, q.gap});
+    }
+    if (frame.enabled()) row.insert(row.end(), {frame.offset(), frame.velocity()});
     if (s.step % c.every_timeseries == 0) ts.add_row(row);
     last_row = row;
     if (c.every_vtk > 0 && s.step % c.every_vtk == 0) write_frame();

@@ -61,6 +61,16 @@ void SimpleSolver::set_boundary(const Boundary& bc) {
   bc_ = bc;
 }
 
+void SimpleSolver::change_frame(int axis, double dV, FlowState& s, const Boundary& bc) {
+  set_boundary(bc);
+  bc_old_ = bc_;
+  if (axis == 1)
+    for (double& x : s.u.data()) x -= dV;
+  else
+    for (double& x : s.v.data()) x -= dV;
+  particles_.shift_velocity(axis, -dV);
+}
+
 namespace {
 // SIMPLE's d = V/a_P as one scalar for the field: tau = max rho V / a_P. The
 // p' iteration's error operator has eigenvalues in [tau_min/tau, 1] times

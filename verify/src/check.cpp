@@ -90,6 +90,8 @@ const std::vector<Check>& all_checks() {
        check_cfd_mms_planar},
       {"cfd-mms-axi", "Order of accuracy, manufactured axisymmetric Stokes flow in a periodic pipe (CFD core)",
        check_cfd_mms_axi},
+      {"cfd-feng-sedimentation", "Cylinder sedimenting in a vertical channel: centreline migration, terminal Re 6.28 (DLM, moving domain)",
+       check_cfd_feng_sedimentation},
   };
   return checks;
 }

@@ -21,6 +21,8 @@
 //             motion = "free" | "prescribed", u = 0, v = 0, omega = 0   (initial or prescribed velocity)
 //             moves = true                                       (false: the position is frozen)
 //   [dlm]     relaxation = 1.0, tol = 1e-6   (the rigidity iteration, particles.hpp; optional)
+//   [frame]   follow = 1, axis = "y", relaxation = 20   (optional: a domain moving with particle `follow`
+//             along `axis`, moving_frame.hpp; walls along the axis, inflow upstream, outflow downstream)
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -30,6 +32,7 @@
 
 #include "bouncekit/cfd/boundary.hpp"
 #include "bouncekit/cfd/grid.hpp"
+#include "bouncekit/cfd/moving_frame.hpp"
 #include "bouncekit/cfd/particles.hpp"
 #include "bouncekit/cfd/simple.hpp"
 
@@ -54,6 +57,7 @@ struct CfdCase {
   long every_timeseries = 1, every_vtk = 0, every_checkpoint = 0;
   double gravity1 = 0, gravity2 = 0;
   std::vector<ParticleSpec> particles;
+  FrameSpec frame;  // [frame]: a moving computational domain (disabled by default)
   // Parsed values as (key, value) text, in a fixed order: recorded in every
   // output; the physics hash covers all but the end of the run (t_end,
   // max_steps), so a run may be extended with --resume.

@@ -97,6 +97,9 @@ class ParticleSystem {
   void impose_rigid_velocity(const Grid& g, FlowState& s) const;
   // Start of a time step: remembers U^n, omega^n for the force and the position update.
   void begin_step();
+  // A Galilean change of frame: adds du to every particle's velocity along
+  // axis 1 or 2 (and to the remembered U^n, so that M dU/dt is unchanged).
+  void shift_velocity(int axis, double du);
   // One rigidity iteration (eqs 3.3-3.7) on s.fx, s.fy; returns the rigidity
   // residual max phi |u - u_P| / u_ref before the update.
   double rigidify(const Grid& g, const MomentumResult& mr, const Material& m, double u_ref, FlowState& s);

@@ -73,6 +73,12 @@ class SimpleSolver {
   // values at the end of the next step, t^{n+1}; the explicit half of
   // Crank-Nicolson keeps the ones of the previous step (t^n).
   void set_boundary(const Boundary& bc);
+  // A Galilean change of frame between steps (moving_frame.hpp): the frame's
+  // velocity along axis 1 or 2 grows by dV, so every velocity of s along that
+  // axis (all faces) and every particle's drops by dV; `bc` is the boundary
+  // seen from the new frame, for both halves of CN (the lab boundary being
+  // steady, it is the same at t^n and t^{n+1}). Kinds as in set_boundary.
+  void change_frame(int axis, double dV, FlowState& s, const Boundary& bc);
   double seconds_factor() const { return seconds_factor_; }
 
  private:

@@ -91,5 +91,6 @@ CheckResult check_cfd_cavity_re100(const CheckContext&);
 CheckResult check_cfd_cavity_re1000(const CheckContext&);
 CheckResult check_cfd_mms_planar(const CheckContext&);
 CheckResult check_cfd_mms_axi(const CheckContext&);
+CheckResult check_cfd_feng_sedimentation(const CheckContext&);
 
 }  // namespace bouncekit::verify

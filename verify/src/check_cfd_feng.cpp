@@ -1,0 +1,225 @@
+// Check `cfd-feng-sedimentation` (issue 3, item 5; paper §5.1, Fig. 3): a
+// cylinder (disc, d = 0.5 cm, rho_p / rho_f = 1.3, mu = 0.1157 P, g = 981,
+// CGS) released at rest 0.6 d from the left wall of a vertical channel of
+// width W = 1.5 d, in a computational domain that moves with it (10 d
+// upstream, 15 d downstream; cfd/include/bouncekit/cfd/moving_frame.hpp).
+// It runs verify/cases/feng-sedimentation.toml through run_case, in chunks of
+// 0.4 s extended with --resume, until the fall has settled: the lab-frame
+// velocity changed by less than 0.1% over the last chunk and the centre is
+// within 0.01 d of the centreline (or t = t_max).
+//   quick (ctest): d/h = 20 (30 cells across, 0.025 cm near the particle,
+//     stretched by 5% per cell to 0.1 cm), dt = 0.004, t_max = 6 s;
+//   --full: the paper's grid (100 x 570 nodes, smallest cell 0.0075), t_max = 8 s,
+//     and the same at W = 4 d (feng-sedimentation-w4d.toml).
+// Items:
+//   - terminal Re = rho_f d |V| / mu against 6.28 (issue 3: within 3%);
+//   - final |x - W/2| / d <= 0.01: the particle starts 0.15 d off the
+//     centreline, so 0.01 d is under 7% of the initial offset, and it is 0.2 h
+//     on the quick grid (a settled position nearer than that is the centreline
+//     within the grid's resolution of the DLM's phi);
+//   - the continuity residual after every step below 1e-10 (direct p' solve: round-off);
+//   - reported: the timings (wall time per step, us per cell per outer iteration).
+// The figure is the paper's Fig. 3: x / d against the distance fallen / d.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/cfd/case.hpp"
+#include "bouncekit/cfd/run.hpp"
+#include "bouncekit/error.hpp"
+#include "bouncekit/gnuplot.hpp"
+#include "bouncekit/verify/check.hpp"
+
+namespace bouncekit::verify {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kReRef = 6.28;
+
+std::string read_all(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  if (!in) throw InputError(f.string() + ": cannot read");
+  std::ostringstream o;
+  o << in.rdbuf();
+  return o.str();
+}
+
+void replace_once(std::string& text, const std::string& from, const std::string& to, const fs::path& file) {
+  const auto k = text.find(from);
+  if (k == std::string::npos) throw InputError(file.string() + ": expected the line '" + from + "' (the quick grid replaces it)");
+  text.replace(k, from.size(), to);
+}
+
+struct Trajectory {
+  std::vector<double> t, x, y, v;
+};
+
+Trajectory read_trajectory(const fs::path& csv) {
+  std::istringstream in(read_all(csv));
+  std::string line;
+  std::vector<std::string> cols;
+  Trajectory tr;
+  int it = -1, ix = -1, iy = -1, iv = -1;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    if (cols.empty()) {
+      cols = f;
+      for (int k = 0; k < int(f.size()); ++k) {
+        if (f[std::size_t(k)] == "t") it = k;
+        if (f[std::size_t(k)] == "p1_x") ix = k;
+        if (f[std::size_t(k)] == "p1_y") iy = k;
+        if (f[std::size_t(k)] == "p1_v") iv = k;
+      }
+      if (it < 0 || ix < 0 || iy < 0 || iv < 0) throw InputError(csv.string() + ": no p1_x, p1_y, p1_v columns");
+      continue;
+    }
+    tr.t.push_back(std::stod(f[std::size_t(it)]));
+    tr.x.push_back(std::stod(f[std::size_t(ix)]));
+    tr.y.push_back(std::stod(f[std::size_t(iy)]));
+    tr.v.push_back(std::stod(f[std::size_t(iv)]));
+  }
+  return tr;
+}
+
+struct FengRun {
+  double W = 0, d = 0, x0 = 0, y0 = 0, re = 0, offset_d = 0, t = 0, dv_rel = 0;
+  long steps = 0, outer = 0, cells = 0;
+  double max_continuity = 0, seconds_steps = 0, us_per_cell_outer = 0;
+  bool settled = false;
+  Trajectory tr;
+  std::string grid;
+};
+
+FengRun run_feng(const fs::path& case_file, bool quick, double t_max, const fs::path& dir) {
+  std::string text = read_all(case_file);
+  if (quick) {
+    replace_once(text, "segments = [{length = 0.75, cells = 100}]", "segments = [{length = 0.75, cells = 30}]",
+                 case_file);
+    replace_once(text, "fine = 0.0075, coarse = 0.05, growth = 1.02", "fine = 0.025, coarse = 0.1, growth = 1.05",
+                 case_file);
+  }
+  ensure_directory(dir);
+  const fs::path run_case_file = dir / "case.toml";
+  write_file_atomic(run_case_file, text);
+  cfd::CfdCase c = cfd::load_case(run_case_file);
+  FengRun r;
+  r.W = c.grid.x().hi() - c.grid.x().lo();
+  r.d = 2 * c.particles.at(0).radius;
+  r.x0 = c.particles[0].c1;
+  r.y0 = c.particles[0].c2;
+  r.cells = long(c.grid.cells());
+  r.grid = std::to_string(c.grid.nx()) + " x " + std::to_string(c.grid.ny()) + " cells";
+  const double chunk = 0.4;
+  cfd::RunOptions opt;
+  opt.out = dir / "run";
+  opt.quiet = true;
+  fs::remove_all(opt.out);
+  double prev_v = NAN;
+  for (double t_end = chunk; t_end <= t_max + 1e-9; t_end += chunk) {
+    c.t_end = t_end;
+    opt.resume = t_end > chunk;
+    cfd::run_case(c, opt);
+    r.tr = read_trajectory(opt.out / "timeseries.csv");
+    const double v = r.tr.v.back();
+    r.offset_d = std::abs(r.tr.x.back() - (c.grid.x().lo() + 0.5 * r.W)) / r.d;
+    r.dv_rel = std::abs(v - prev_v) / std::abs(v);
+    prev_v = v;
+    if (r.dv_rel < 1e-3 && r.offset_d < 0.01) {
+      r.settled = true;
+      break;
+    }
+  }
+  const auto j = nlohmann::json::parse(read_all(opt.out / "summary.json"));
+  r.t = j["t"].get<double>();
+  r.steps = j["steps"].get<long>();
+  r.outer = j["outer_iterations_total"].get<long>();
+  r.max_continuity = j["max_continuity"].get<double>();
+  r.seconds_steps = j["timings_s"]["steps_total"].get<double>();
+  r.us_per_cell_outer = j["us_per_cell_per_outer_iteration"].get<double>();
+  r.re = c.density * r.d * std::abs(r.tr.v.back()) / c.viscosity;
+  return r;
+}
+
+std::string describe(const FengRun& r, const char* label) {
+  char b[700];
+  std::snprintf(b, sizeof b,
+                "%s: W = %.3g d, %s; %ld steps to t = %.3g s (%s: |dV/V| = %.2g over the last 0.4 s, "
+                "|x - W/2| = %.3g d), terminal V = %.4g cm/s, Re = %.4g; %.3g s wall for the steps (%.3g s per step, "
+                "%.3g outer iterations per step, %.3g us per cell per outer iteration).",
+                label, r.W / r.d, r.grid.c_str(), r.steps, r.t, r.settled ? "settled" : "NOT settled", r.dv_rel,
+                r.offset_d, std::abs(r.tr.v.back()), r.re, r.seconds_steps, r.seconds_steps / double(r.steps),
+                double(r.outer) / double(r.steps), r.us_per_cell_outer);
+  return b;
+}
+
+}  // namespace
+
+CheckResult check_cfd_feng_sedimentation(const CheckContext& ctx) {
+  const fs::path cases = BOUNCEKIT_CASES_DIR;
+  const fs::path base = ctx.report_dir.empty() ? fs::temp_directory_path() / "bouncekit-verify-feng"
+                                               : ctx.report_dir / "runs" / "cfd-feng-sedimentation";
+  const bool quick = !ctx.full;
+  const FengRun a = run_feng(cases / "feng-sedimentation.toml", quick, quick ? 6.0 : 8.0, base / "w1.5d");
+  CheckResult res;
+  res.run_dir = (base / "w1.5d" / "run").string();
+  res.summary = describe(a, quick ? "Quick (d/h = 20)" : "Paper grid (d/h = 66.7)");
+  res.items.push_back({"terminal Re = rho_f d V / mu, W = 1.5 d", a.re, kReRef, 0.03, Compare::rel,
+                       "issue 3: Re 6.28 within 3%"});
+  res.items.push_back({"final |x - W/2| / d, W = 1.5 d", a.offset_d, 0.01, 0.0, Compare::below,
+                       "migration to the centreline: under 7% of the initial offset 0.15 d"});
+  res.items.push_back({"largest continuity residual after a step", a.max_continuity, 1e-10, 0.0, Compare::below,
+                       "direct p' solve: round-off"});
+  res.items.push_back({"wall time per step [s]", a.seconds_steps / double(a.steps), NAN, NAN, Compare::report,
+                       a.grid + ", " + std::to_string(a.steps) + " steps"});
+  res.items.push_back({"us per cell per outer iteration", a.us_per_cell_outer, NAN, NAN, Compare::report,
+                       "summary.json"});
+  std::vector<const FengRun*> runs{&a};
+  FengRun b;
+  if (ctx.full) {
+    b = run_feng(cases / "feng-sedimentation-w4d.toml", false, 8.0, base / "w4d");
+    res.summary += " " + describe(b, "W = 4 d (Feng, Hu & Joseph 1994)");
+    res.items.push_back({"terminal Re, W = 4 d (Feng, Hu & Joseph 1994)", b.re, kReRef, NAN, Compare::report,
+                         "the channel of the 1994 paper"});
+    res.items.push_back({"final |x - W/2| / d, W = 4 d", b.offset_d, NAN, NAN, Compare::report, ""});
+    runs.push_back(&b);
+  }
+  if (!ctx.report_dir.empty()) {
+    std::string dat = "# bouncekit verify cfd-feng-sedimentation: lab-frame trajectory of the disc\n"
+                      "# t [s], x / d from the left wall, distance fallen / d, V [cm/s]; one block per channel width\n";
+    char buf[200];
+    for (const FengRun* r : runs) {
+      for (std::size_t k = 0; k < r->tr.t.size(); ++k) {
+        std::snprintf(buf, sizeof buf, "%.6g,%.8g,%.8g,%.8g\n", r->tr.t[k], r->tr.x[k] / r->d,
+                      (r->y0 - r->tr.y[k]) / r->d, r->tr.v[k]);
+        dat += buf;
+      }
+      dat += "\n\n";
+    }
+    Figure f;
+    f.title = "Sedimenting cylinder (rho_p/rho_f = 1.3, Re ~ 6): lateral position against distance fallen";
+    f.xlabel = "x / d (from the left wall)";
+    f.ylabel = "distance fallen / d";
+    f.key = "top right";
+    f.preamble = {"set datafile separator ','"};
+    f.series.push_back({"feng_sedimentation.dat", "2:3", "W = 1.5 d", "lines lw 2", "index 0"});
+    f.series.push_back({"feng_sedimentation.dat", "(0.75):3", "centreline W = 1.5 d", "lines dt 2 lc rgb 'gray'", "index 0"});
+    if (runs.size() > 1) {
+      f.series.push_back({"feng_sedimentation.dat", "2:3", "W = 4 d", "lines lw 2", "index 1"});
+      f.series.push_back({"feng_sedimentation.dat", "(2.0):3", "centreline W = 4 d", "lines dt 3 lc rgb 'gray'", "index 1"});
+    }
+    res.figures.push_back(draw_figure(ctx, "feng_sedimentation.dat", dat, "feng_sedimentation.png", f,
+                                      "Trajectory of the disc as in the paper's Fig. 3 (lab frame)."));
+  }
+  return res;
+}
+
+}  // namespace bouncekit::verify
