@@ -148,3 +148,45 @@ BOOST_AUTO_TEST_CASE(divergence_exits_3_and_keeps_the_checkpoint) {
   const auto j = nlohmann::json::parse(read_text(dir / "out" / "summary.json"));
   BOOST_TEST(j["status"].get<std::string>() == "failed");
 }
+
+// A disc sedimenting in a channel in a domain that follows it ([frame]):
+// 12 x 40 cells, dt = 0.004 (CGS, the Feng case at a toy resolution).
+std::string falling(int steps) {
+  return "units = \"CGS\"\n[grid]\ngeometry = \"planar\"\n[grid.x]\nsegments = [{length = 0.75, cells = 12}]\n"
+         "[grid.y]\nsegments = [{length = 2.5, cells = 40}]\n[fluid]\ndensity = 1.0\nviscosity = 0.1157\n"
+         "[boundary.west]\nkind = \"wall\"\n[boundary.east]\nkind = \"wall\"\n[boundary.south]\nkind = \"inflow\"\n"
+         "normal = 1.0\n[boundary.north]\nkind = \"outflow\"\n[time]\ndt = 0.004\nt_end = " +
+         std::to_string(steps * 0.004) +
+         "\n[simple]\nsimplec = true\nu_ref = 1.0\nmax_outer = 8\n[gravity]\ny = -981.0\n"
+         "[[particle]]\nradius = 0.2\ndensity = 1.3\nx = 0.35\ny = 1.0\n[frame]\nfollow = 1\naxis = \"y\"\n"
+         "[output]\ntimeseries = 1\ncheckpoint = 5\n";
+}
+
+BOOST_AUTO_TEST_CASE(moving_frame_reports_lab_values_and_resumes_bit_identically) {
+  TempDir dir;
+  write_text(dir / "full.toml", falling(16));
+  const RunResult f = run({"cfd", (dir / "full.toml").string(), "--out", (dir / "full").string()});
+  BOOST_TEST_MESSAGE(f.err);
+  BOOST_REQUIRE_EQUAL(f.status, 0);
+  write_text(dir / "part.toml", falling(8));
+  BOOST_REQUIRE_EQUAL(run({"cfd", (dir / "part.toml").string(), "--out", (dir / "part").string()}).status, 0);
+  write_text(dir / "part.toml", falling(16));
+  BOOST_REQUIRE_EQUAL(
+      run({"cfd", (dir / "part.toml").string(), "--out", (dir / "part").string(), "--resume"}).status, 0);
+  const auto a = bouncekit::Checkpoint::load(dir / "full" / "checkpoint.bkc");
+  const auto b = bouncekit::Checkpoint::load(dir / "part" / "checkpoint.bkc");
+  for (const char* k : {"u", "v", "p", "fx", "fy", "particles", "frame"}) BOOST_TEST(a.array(k) == b.array(k), k);
+  BOOST_TEST(data_lines(dir / "full" / "timeseries.csv") == data_lines(dir / "part" / "timeseries.csv"));
+  // Lab frame: the particle falls (y below its start, v < 0) while its mesh
+  // position stays near the start; the frame moved down with it.
+  const auto j = nlohmann::json::parse(read_text(dir / "full" / "summary.json"));
+  const double X = j["frame"]["offset"].get<double>(), V = j["frame"]["velocity"].get<double>();
+  const double y = j["particles"][0]["y"].get<double>(), v = j["particles"][0]["v"].get<double>();
+  BOOST_TEST_MESSAGE("frame offset " << X << ", V " << V << ", lab y " << y << ", v " << v);
+  BOOST_TEST(V < 0);
+  BOOST_TEST(v < 0);
+  BOOST_TEST(y < 1.0);
+  BOOST_TEST(std::abs(X - (y - 1.0)) < 0.05 * std::abs(y - 1.0) + 1e-6);  // mesh position y - X stays near 1.0
+  BOOST_TEST(std::abs(V - v) < 0.2 * std::abs(v));
+  BOOST_TEST(j["max_continuity"].get<double>() < 1e-10);
+}
