@@ -4,11 +4,11 @@
 // width W = 1.5 d, in a computational domain that moves with it (10 d
 // upstream, 15 d downstream; cfd/include/bouncekit/cfd/moving_frame.hpp).
 // It runs verify/cases/feng-sedimentation.toml through run_case, in chunks of
-// 0.4 s extended with --resume, until the fall has settled: the lab-frame
-// velocity changed by less than 0.1% over the last chunk and the centre is
-// within 0.01 d of the centreline (or t = t_max).
+// 0.4 s extended with --resume, until the fall has settled: over the last
+// chunk the lab-frame velocity changed by less than 0.1% and the lateral
+// position by less than 0.001 d (or t = t_max).
 //   quick (ctest): d/h = 20 (30 cells across, 0.025 cm near the particle,
-//     stretched by 5% per cell to 0.1 cm), dt = 0.004, t_max = 6 s;
+//     stretched by 5% per cell to 0.1 cm), dt = 0.004, 10 outer iterations per step, t_max = 6 s;
 //   --full: the paper's grid (100 x 570 nodes, smallest cell 0.0075), t_max = 8 s,
 //     and the same at W = 4 d (feng-sedimentation-w4d.toml).
 // Items:
@@ -91,7 +91,7 @@ Trajectory read_trajectory(const fs::path& csv) {
 }
 
 struct FengRun {
-  double W = 0, d = 0, x0 = 0, y0 = 0, re = 0, offset_d = 0, t = 0, dv_rel = 0;
+  double W = 0, d = 0, x0 = 0, y0 = 0, re = 0, offset_d = 0, t = 0, dv_rel = 0, dx_d = 0;
   long steps = 0, outer = 0, cells = 0;
   double max_continuity = 0, seconds_steps = 0, us_per_cell_outer = 0;
   bool settled = false;
@@ -106,6 +106,9 @@ FengRun run_feng(const fs::path& case_file, bool quick, double t_max, const fs::
                  case_file);
     replace_once(text, "fine = 0.0075, coarse = 0.05, growth = 1.02", "fine = 0.025, coarse = 0.1, growth = 1.05",
                  case_file);
+    // The outer iterations stall at a mass residual ~1e-3..1e-2 on this case whatever their number
+    // (measured: 50 and 300 give the same velocity to 0.2%), so quick mode stops them at 10.
+    replace_once(text, "max_outer = 50", "max_outer = 10", case_file);
   }
   ensure_directory(dir);
   const fs::path run_case_file = dir / "case.toml";
@@ -123,7 +126,7 @@ FengRun run_feng(const fs::path& case_file, bool quick, double t_max, const fs::
   opt.out = dir / "run";
   opt.quiet = true;
   fs::remove_all(opt.out);
-  double prev_v = NAN;
+  double prev_v = NAN, prev_x = NAN;
   for (double t_end = chunk; t_end <= t_max + 1e-9; t_end += chunk) {
     c.t_end = t_end;
     opt.resume = t_end > chunk;
@@ -132,8 +135,10 @@ FengRun run_feng(const fs::path& case_file, bool quick, double t_max, const fs::
     const double v = r.tr.v.back();
     r.offset_d = std::abs(r.tr.x.back() - (c.grid.x().lo() + 0.5 * r.W)) / r.d;
     r.dv_rel = std::abs(v - prev_v) / std::abs(v);
+    r.dx_d = std::abs(r.tr.x.back() - prev_x) / r.d;
     prev_v = v;
-    if (r.dv_rel < 1e-3 && r.offset_d < 0.01) {
+    prev_x = r.tr.x.back();
+    if (r.dv_rel < 1e-3 && r.dx_d < 1e-3) {
       r.settled = true;
       break;
     }
@@ -152,11 +157,11 @@ FengRun run_feng(const fs::path& case_file, bool quick, double t_max, const fs::
 std::string describe(const FengRun& r, const char* label) {
   char b[700];
   std::snprintf(b, sizeof b,
-                "%s: W = %.3g d, %s; %ld steps to t = %.3g s (%s: |dV/V| = %.2g over the last 0.4 s, "
-                "|x - W/2| = %.3g d), terminal V = %.4g cm/s, Re = %.4g; %.3g s wall for the steps (%.3g s per step, "
+                "%s: W = %.3g d, %s; %ld steps to t = %.3g s (%s: |dV/V| = %.2g and |dx| = %.2g d over the "
+                "last 0.4 s, |x - W/2| = %.3g d), terminal V = %.4g cm/s, Re = %.4g; %.3g s wall for the steps (%.3g s per step, "
                 "%.3g outer iterations per step, %.3g us per cell per outer iteration).",
                 label, r.W / r.d, r.grid.c_str(), r.steps, r.t, r.settled ? "settled" : "NOT settled", r.dv_rel,
-                r.offset_d, std::abs(r.tr.v.back()), r.re, r.seconds_steps, r.seconds_steps / double(r.steps),
+                r.dx_d, r.offset_d, std::abs(r.tr.v.back()), r.re, r.seconds_steps, r.seconds_steps / double(r.steps),
                 double(r.outer) / double(r.steps), r.us_per_cell_outer);
   return b;
 }
