@@ -8,8 +8,10 @@
 // chunk the lab-frame velocity changed by less than 0.1% and the lateral
 // position by less than 0.001 d (or t = t_max).
 //   quick (ctest): d/h = 20 (30 cells across, 0.025 cm near the particle,
-//     stretched by 5% per cell to 0.1 cm), dt = 0.004, 10 outer iterations per step, t_max = 6 s;
-//   --full: the paper's grid (100 x 570 nodes, smallest cell 0.0075), t_max = 8 s,
+//     stretched by 5% per cell to 0.1 cm), dt = 0.004, t_max = 6 s; both with the case file's 10 outer iterations per step
+//     (they stall at a mass residual ~1e-3 in the start-up whatever their number:
+//     50 and 300 gave the same velocity to 0.2%);
+//   --full: the paper's grid (100 x 583 cells here, smallest cell 0.0075), t_max = 8 s,
 //     and the same at W = 4 d (feng-sedimentation-w4d.toml).
 // Items:
 //   - terminal Re = rho_f d |V| / mu against 6.28 (issue 3: within 3%);
@@ -106,9 +108,6 @@ FengRun run_feng(const fs::path& case_file, bool quick, double t_max, const fs::
                  case_file);
     replace_once(text, "fine = 0.0075, coarse = 0.05, growth = 1.02", "fine = 0.025, coarse = 0.1, growth = 1.05",
                  case_file);
-    // The outer iterations stall at a mass residual ~1e-3..1e-2 on this case whatever their number
-    // (measured: 50 and 300 give the same velocity to 0.2%), so quick mode stops them at 10.
-    replace_once(text, "max_outer = 50", "max_outer = 10", case_file);
   }
   ensure_directory(dir);
   const fs::path run_case_file = dir / "case.toml";
@@ -187,6 +186,13 @@ CheckResult check_cfd_feng_sedimentation(const CheckContext& ctx) {
                        a.grid + ", " + std::to_string(a.steps) + " steps"});
   res.items.push_back({"us per cell per outer iteration", a.us_per_cell_outer, NAN, NAN, Compare::report,
                        "summary.json"});
+  res.notes.push_back(
+      "Measured (quick, W = 1.5 d): the disc overshoots to 0.745 d, oscillates and locks at x = 13.98 h from the "
+      "wall, 0.0006 cm from the grid face x = 14 h, one cell short of the centreline face 15 h: the weak inertial "
+      "centring lift at Re ~ 2.5 does not overcome what looks like a grid-locking force of the DLM's phi (not "
+      "proven). Paper grid to t = 1.6 s: Re 1.9-2.7 and still oscillating (verify/cases/feng-sedimentation.toml). "
+      "The SIMPLE outer iterations stall (mass residual ~1e-3) in the start-up on this case, with or without the "
+      "moving frame.");
   std::vector<const FengRun*> runs{&a};
   FengRun b;
   if (ctx.full) {
