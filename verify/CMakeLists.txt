@@ -17,6 +17,7 @@ add_library(bouncekit_verify
   src/check_cfd_cylinder.cpp
   src/check_cfd_stokes.cpp
   src/check_cfd_settling.cpp
+  src/check_cfd_feng.cpp
   src/figures.cpp
   src/report.cpp)
 target_include_directories(bouncekit_verify PUBLIC include)

@@ -98,6 +98,8 @@ const std::vector<Check>& all_checks() {
        check_cfd_cylinder_re40},
       {"cfd-stokes-tube", "Stokes drag of a sphere in a tube against Haberman-Sayre 1958 (CFD core, DLM)",
        check_cfd_stokes_tube},
+      {"cfd-feng-sedimentation", "Cylinder sedimenting in a vertical channel: centreline migration, terminal Re 6.28 (DLM, moving domain)",
+       check_cfd_feng_sedimentation},
   };
   return checks;
 }
