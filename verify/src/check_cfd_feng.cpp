@@ -187,12 +187,10 @@ CheckResult check_cfd_feng_sedimentation(const CheckContext& ctx) {
   res.items.push_back({"us per cell per outer iteration", a.us_per_cell_outer, NAN, NAN, Compare::report,
                        "summary.json"});
   res.notes.push_back(
-      "Measured (quick, W = 1.5 d): the disc overshoots to 0.745 d, oscillates and locks at x = 13.98 h from the "
-      "wall, 0.0006 cm from the grid face x = 14 h, one cell short of the centreline face 15 h: the weak inertial "
-      "centring lift at Re ~ 2.5 does not overcome what looks like a grid-locking force of the DLM's phi (not "
-      "proven). Paper grid to t = 1.6 s: Re 1.9-2.7 and still oscillating (verify/cases/feng-sedimentation.toml). "
-      "The SIMPLE outer iterations stall (mass residual ~1e-3) in the start-up on this case, with or without the "
-      "moving frame.");
+      "Measured (quick, W = 1.5 d, d/h = 20) since the DLM rim-face fix: terminal Re 5.32 and |x - W/2| = 0.004 d. "
+      "Before it (phi-weighted increments that never converged on the rim faces) the same grid gave Re 2.53 and "
+      "locked one cell off the centreline. The DLM body is every face with phi > 0, so in this narrow channel "
+      "(gap 0.25 d = 5 cells per side) the drag is high by O(h/gap); the paper resolution (d/h = 67) is the test.");
   std::vector<const FengRun*> runs{&a};
   FengRun b;
   if (ctx.full) {

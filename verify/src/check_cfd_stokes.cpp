@@ -29,8 +29,8 @@
 // under-relaxation, sweeps, dt or DLM relaxation), and the march's stopping
 // test max |du| / dt < tol is then met long before the drag is converged. So
 // the quick tube check is one grid, and cfd-sphere-wall-drag (which needs
-// h <= 0.04 a in the gap and a domain 10-15 a wide) is written but not
-// registered in all_checks(): its solves do not finish in an affordable time.
+// h <= 0.04 a in the gap and a domain 10-15 a wide) is registered as an open
+// check (check.cpp): its solves did not finish in an affordable time.
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -153,6 +153,12 @@ bool write_report(const ReportOptions& o) {
   overview.text = std::string("Generated ") + now_utc() + " by bouncekit " + version_string() + ". " +
                   (all_pass ? "Every check passed." : "At least one check FAILED.");
   secs.push_back(overview);
+  {
+    Section open{"Open checks (written, not passing yet; run by name)", "", {"check", "what", "status"}, {}, {}, {}};
+    for (const auto& c : all_checks())
+      if (!c.open_reason.empty()) open.rows.push_back({c.name, c.title, c.open_reason});
+    if (!open.rows.empty()) secs.push_back(open);
+  }
 
   for (const auto& r : results) {
     Section s{"Check `" + r.name + "`: " + r.title, r.summary,

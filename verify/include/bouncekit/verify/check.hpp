@@ -59,6 +59,11 @@ struct CheckContext {
 struct Check {
   std::string name, title;
   std::function<CheckResult(const CheckContext&)> run;
+  // Open: the check is written but does not pass yet (the reason says why).
+  // It runs only when named (`bouncekit verify NAME`), not in "all", ctest
+  // or the report, which lists it as open: a failing check is not hidden
+  // inside a green suite, and a green suite is not faked by a weak tolerance.
+  std::string open_reason{};
 };
 
 // A check's figure: writes `data` as ctx.figure_dir()/data_file, points the
