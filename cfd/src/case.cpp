@@ -218,11 +218,13 @@ CfdCase load_case(const std::filesystem::path& file) {
   if (auto d = root.optional_table("dlm")) {
     c.simple.rigidity.relaxation = d->real("relaxation", 1e-3, 1.999, c.simple.rigidity.relaxation);
     c.simple.rigidity.tol = d->real("tol", 1e-300, 1.0, c.simple.rigidity.tol);
+    c.simple.rigidity.min_fraction = d->real("min_fraction", 0.0, 0.999, c.simple.rigidity.min_fraction);
     d->reject_unknown_keys();
   }
   if (!c.particles.empty()) {
     P.emplace_back("dlm.relaxation", exact(c.simple.rigidity.relaxation));
     P.emplace_back("dlm.tol", exact(c.simple.rigidity.tol));
+    P.emplace_back("dlm.min_fraction", exact(c.simple.rigidity.min_fraction));
   }
   if (auto f = root.optional_table("frame")) {
     FrameSpec& fr = c.frame;

@@ -17,6 +17,7 @@ std::string to_string(Motion m) { return m == Motion::free ? "free" : "prescribe
 void RigiditySettings::validate() const {
   if (!(relaxation > 0 && relaxation < 2)) throw InputError("dlm: relaxation must be in (0, 2)");
   if (!(tol > 0)) throw InputError("dlm: tol must be > 0");
+  if (!(min_fraction >= 0 && min_fraction < 1)) throw InputError("dlm: min_fraction must be in [0, 1)");
 }
 
 ParticleSystem::ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, std::vector<ParticleSpec> specs,
@@ -74,21 +75,29 @@ void ParticleSystem::compute_cover(const Grid& g, std::size_t k) {
   Cover& c = cover_[k];
   c.u.clear();
   c.v.clear();
+  c.all_u.clear();
+  c.all_v.clear();
   const int nx = g.nx(), ny = g.ny();
   const bool per = bc_.periodic1();
   // Interior faces only: the boundary faces are not momentum unknowns.
   const XFaceField fu = xface_fractions(g, geo);
   for (int j = 0; j < ny; ++j)
     for (int i = per ? 0 : 1; i < nx; ++i)
-      if (fu(i, j) > 0)
-        c.u.push_back({i, j, fu(i, j) * control_volume(g, Location::xface, i, j), fu(i, j), g.x().face[i] - s.c1,
-                       g.y().centre[j] - s.c2});
+      if (fu(i, j) > 0) {
+        const Entry e{i, j, fu(i, j) * control_volume(g, Location::xface, i, j), fu(i, j), g.x().face[i] - s.c1,
+                      g.y().centre[j] - s.c2};
+        c.all_u.push_back(e);
+        if (e.phi >= set_.min_fraction) c.u.push_back(e);
+      }
   const YFaceField fv = yface_fractions(g, geo);
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-      if (fv(i, j) > 0)
-        c.v.push_back({i, j, fv(i, j) * control_volume(g, Location::yface, i, j), fv(i, j), g.x().centre[i] - s.c1,
-                       g.y().face[j] - s.c2});
+      if (fv(i, j) > 0) {
+        const Entry e{i, j, fv(i, j) * control_volume(g, Location::yface, i, j), fv(i, j), g.x().centre[i] - s.c1,
+                      g.y().face[j] - s.c2};
+        c.all_v.push_back(e);
+        if (e.phi >= set_.min_fraction) c.v.push_back(e);
+      }
 }
 
 void ParticleSystem::refresh_cell_fraction(const Grid& g) {
@@ -104,8 +113,8 @@ void ParticleSystem::fill_density(const Grid& g, Material& m) const {
   std::fill(m.rho_v.data().begin(), m.rho_v.data().end(), m.rho_f);
   for (std::size_t k = 0; k < p_.size(); ++k) {
     const double drho = p_[k].spec.density - m.rho_f;
-    for (const Entry& e : cover_[k].u) m.rho_u(e.i, e.j) += drho * e.phi;
-    for (const Entry& e : cover_[k].v) m.rho_v(e.i, e.j) += drho * e.phi;
+    for (const Entry& e : cover_[k].all_u) m.rho_u(e.i, e.j) += drho * e.phi;
+    for (const Entry& e : cover_[k].all_v) m.rho_v(e.i, e.j) += drho * e.phi;
   }
   if (bc_.periodic1())  // the seam face is one unknown
     for (int j = 0; j < g.ny(); ++j) m.rho_u(g.nx(), j) = m.rho_u(0, j);

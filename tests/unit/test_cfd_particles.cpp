@@ -13,6 +13,7 @@
 // 5. A case file with a particle, run, checkpointed and resumed: bit-identical
 //    to the uninterrupted run (F* and the particle state are checkpointed).
 #define BOOST_TEST_MODULE cfd_particles
+#include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <filesystem>
@@ -25,6 +26,7 @@
 #include "bouncekit/cfd/particles.hpp"
 #include "bouncekit/cfd/run.hpp"
 #include "bouncekit/cfd/simple.hpp"
+#include "bouncekit/cfd/volume_fraction.hpp"
 #include "bouncekit/error.hpp"
 
 using namespace bouncekit;
@@ -74,9 +76,14 @@ BOOST_AUTO_TEST_CASE(rigid_field_is_recovered_exactly) {
   BOOST_TEST(res < 1e-13);
 }
 
-BOOST_AUTO_TEST_CASE(force_increment_has_zero_net_force_and_torque) {
+BOOST_DATA_TEST_CASE(force_increment_has_zero_net_force_and_torque, boost::unit_test::data::make({0.0, 0.5}),
+                     min_fraction) {
+  // min_fraction 0.5: the rim faces with phi < 1/2 are left unforced; the
+  // increments must still sum to zero, and no force may land on those faces.
   const Grid g = box_grid(48, 1.015);
-  ParticleSystem ps(g, Boundary::cavity(0.0), 1.0, {disc(0.5, 0.45, 0.2, 1.5)}, RigiditySettings{});
+  RigiditySettings rs;
+  rs.min_fraction = min_fraction;
+  ParticleSystem ps(g, Boundary::cavity(0.0), 1.0, {disc(0.5, 0.45, 0.2, 1.5)}, rs);
   FlowState s(g);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> d(-1, 1);
@@ -108,6 +115,12 @@ BOOST_AUTO_TEST_CASE(force_increment_has_zero_net_force_and_torque) {
   BOOST_TEST(std::abs(F1) / scale < 1e-13);
   BOOST_TEST(std::abs(F2) / scale < 1e-13);
   BOOST_TEST(std::abs(T) / scale < 1e-13);
+  const XFaceField phi = xface_fractions(g, Particle{0.5, 0.45, 0.2});
+  double stray = 0;
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 0; i <= g.nx(); ++i)
+      if (phi(i, j) < min_fraction || phi(i, j) == 0) stray = std::max(stray, std::abs(s.fx(i, j)));
+  BOOST_TEST(stray == 0.0);  // exactly: those faces are never written
 }
 
 BOOST_AUTO_TEST_CASE(density_follows_phi_at_second_order) {

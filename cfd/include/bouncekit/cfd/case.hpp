@@ -20,7 +20,7 @@
 //             radius = 0.125, density = 1.25, x = 1.0, y = 4.0     (centre; z = .., r = 0 when axisymmetric)
 //             motion = "free" | "prescribed", u = 0, v = 0, omega = 0   (initial or prescribed velocity)
 //             moves = true                                       (false: the position is frozen)
-//   [dlm]     relaxation = 1.0, tol = 1e-6   (the rigidity iteration, particles.hpp; optional)
+//   [dlm]     relaxation = 0.5, tol = 1e-6, min_fraction = 0   (the rigidity iteration, particles.hpp; optional)
 //   [frame]   follow = 1, axis = "y", relaxation = 20   (optional: a domain moving with particle `follow`
 //             along `axis`, moving_frame.hpp; walls along the axis, inflow upstream, outflow downstream)
 #include <cstdint>

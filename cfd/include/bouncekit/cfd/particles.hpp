@@ -81,6 +81,13 @@ struct ParticleState {
 struct RigiditySettings {
   double relaxation = 0.5;  // the factor on C, in (0, 2): 1 ends in a limit cycle in a Stokes tube (measured), 0.5 converges
   double tol = 1e-6;        // max phi |u - u_P| / U_ref at convergence of the outer loop
+  // Faces with phi below it are not forced. 0 (default): every face with
+  // phi > 0, the paper's fixed point, whose rigid region is up to half a cell
+  // larger than the body; 0.5 makes it about the body's size. Measured
+  // (quick grids): Stokes tube K/K_HS 1.016 (0) and 0.958 (0.5); Feng channel
+  // W = 1.5 d, d/h = 20, terminal Re 5.32 (0) and 6.85 (0.5), reference 6.28:
+  // the two bracket the answer.
+  double min_fraction = 0;
   void validate() const;
 };
 
@@ -129,7 +136,8 @@ class ParticleSystem {
     double d1, d2;  // face node minus particle centre
   };
   struct Cover {
-    std::vector<Entry> u, v;
+    std::vector<Entry> u, v;      // the faces the rigidity force acts on
+    std::vector<Entry> all_u, all_v;  // every face with phi > 0 (the density)
   };
   void compute_cover(const Grid& g, std::size_t k);
   void refresh_cell_fraction(const Grid& g);
