@@ -88,8 +88,9 @@ const std::vector<Check>& all_checks() {
       {"cfd-cavity-re1000", "Lid-driven cavity Re 1000 against Ghia et al. 1982 (CFD core)", check_cfd_cavity_re1000},
       {"cfd-settling-cylinder", "Settling disc in a closed channel, Re_max 17 and 500 (Glowinski et al. 2001; DLM)",
        check_cfd_settling_cylinder,
-       "Re_max 13.3 (of 17) and 288 (of 500) at d/h = 8 in the quick mode, the run ending before the maximum; "
-       "finer grids and a longer run are needed (closing note of issue 3)"},
+       "Re_max 13.3 (of 17) and 288 (of 500) at d/h = 8 in the quick mode; run to t = 1.2, Re_max 13.45 (d/h 8) "
+       "and 13.74 (d/h 16), the same with 4x the outer iterations: free particles fall ~20% slow while held bodies "
+       "(cylinder, tube) are within 2% (closing note of issue 3)"},
       {"cfd-mms-planar", "Order of accuracy, manufactured planar Stokes flow in a periodic channel (CFD core)",
        check_cfd_mms_planar},
       {"cfd-mms-axi", "Order of accuracy, manufactured axisymmetric Stokes flow in a periodic pipe (CFD core)",
