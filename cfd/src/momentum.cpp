@@ -285,8 +285,10 @@ void thomas(int n, RowBuffers& b, const std::vector<double>& r, std::vector<doub
 // One periodic row j over columns 0..np-1, the seam links implicit:
 // Sherman-Morrison on the cyclic tridiagonal matrix (Numerical Recipes'
 // cyclic), then the copy columns.
-void cyclic_row(const System& s, std::vector<double>& x, int j, RowBuffers& b) {
-  const int ni = s.ni, nj = s.nj, n = s.np;
+// Gathers columns 0..n-1 of row j into the buffers: the tridiagonal row
+// system with the neighbour rows (j - 1, j + 1) from the latest x.
+void gather_row(const System& s, const std::vector<double>& x, int j, int n, RowBuffers& b) {
+  const int ni = s.ni, nj = s.nj;
   const std::size_t k0 = std::size_t(j) * ni;
   for (int i = 0; i < n; ++i) {
     const std::size_t k = k0 + i;
@@ -298,6 +300,12 @@ void cyclic_row(const System& s, std::vector<double>& x, int j, RowBuffers& b) {
     b.up[i] = i + 1 < n ? s.aE[k] : 0.0;
     b.di[i] = s.aP[k];
   }
+}
+
+void cyclic_row(const System& s, std::vector<double>& x, int j, RowBuffers& b) {
+  const int ni = s.ni, n = s.np;
+  const std::size_t k0 = std::size_t(j) * ni;
+  gather_row(s, x, j, n, b);
   const double beta = -s.wW[k0], alpha = -s.wE[k0 + n - 1];  // matrix entries (0, n-1) and (n-1, 0)
   const double gamma = -b.di[0];
   b.di[0] -= gamma;
@@ -331,16 +339,7 @@ int adi(const System& s, std::vector<double>& x, int max_sweeps, double reductio
       }
       // The row is gathered into the buffers and solved by thomas(), as the cyclic rows are.
       const std::size_t k0 = std::size_t(j) * ni;
-      for (int i = 0; i < ni; ++i) {
-        const std::size_t k = k0 + i;
-        double rhs = s.b[k];
-        if (j > 0) rhs += s.aS[k] * x[k - ni];
-        if (j + 1 < nj) rhs += s.aN[k] * x[k + ni];
-        row.r[i] = rhs;
-        row.lo[i] = i > 0 ? s.aW[k] : 0.0;
-        row.up[i] = i + 1 < ni ? s.aE[k] : 0.0;
-        row.di[i] = s.aP[k];
-      }
+      gather_row(s, x, j, ni, row);
       thomas(ni, row, row.r, row.y);
       for (int i = 0; i < ni; ++i) x[k0 + i] = row.y[i];
     }
