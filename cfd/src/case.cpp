@@ -219,12 +219,19 @@ CfdCase load_case(const std::filesystem::path& file) {
     c.simple.rigidity.relaxation = d->real("relaxation", 1e-3, 1.999, c.simple.rigidity.relaxation);
     c.simple.rigidity.tol = d->real("tol", 1e-300, 1.0, c.simple.rigidity.tol);
     c.simple.rigidity.min_fraction = d->real("min_fraction", 0.0, 0.999, c.simple.rigidity.min_fraction);
+    const bool rigid_rim = c.simple.rigidity.rim == RigiditySettings::Rim::rigid;
+    c.simple.rigidity.rim = d->choice("rim", {"rigid", "blended"}, rigid_rim ? "rigid" : "blended") == "rigid"
+                                ? RigiditySettings::Rim::rigid
+                                : RigiditySettings::Rim::blended;
+    c.simple.rigidity.rim_resistance = d->real("rim_resistance", 1e-3, 1e12, c.simple.rigidity.rim_resistance);
     d->reject_unknown_keys();
   }
   if (!c.particles.empty()) {
     P.emplace_back("dlm.relaxation", exact(c.simple.rigidity.relaxation));
     P.emplace_back("dlm.tol", exact(c.simple.rigidity.tol));
     P.emplace_back("dlm.min_fraction", exact(c.simple.rigidity.min_fraction));
+    P.emplace_back("dlm.rim", c.simple.rigidity.rim == RigiditySettings::Rim::rigid ? "rigid" : "blended");
+    P.emplace_back("dlm.rim_resistance", exact(c.simple.rigidity.rim_resistance));
   }
   if (auto f = root.optional_table("frame")) {
     FrameSpec& fr = c.frame;

@@ -18,6 +18,7 @@ void RigiditySettings::validate() const {
   if (!(relaxation > 0 && relaxation < 2)) throw InputError("dlm: relaxation must be in (0, 2)");
   if (!(tol > 0)) throw InputError("dlm: tol must be > 0");
   if (!(min_fraction >= 0 && min_fraction < 1)) throw InputError("dlm: min_fraction must be in [0, 1)");
+  if (!(rim_resistance > 0)) throw InputError("dlm: rim_resistance must be > 0");
 }
 
 ParticleSystem::ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, std::vector<ParticleSpec> specs,
@@ -212,20 +213,39 @@ double ParticleSystem::rigidify(const Grid& g, const MomentumResult& mr, const M
     // The increment: C rho (u_P - u) on every covered face (see the header: eq
     // 3.3's C rho_P phi (u_P - u) divided by phi, the same fixed point), made
     // zero-sum for a free particle by removing its rho dV-weighted rigid part.
+    // With the blended rim a partly covered face takes the implicit step
+    // F' = (F + C rho (u_P - u)) / (1 + C / kappa) instead (RigiditySettings):
+    // its velocity part q = (F' - F) / (C rho).
+    const bool blended = set_.rim == RigiditySettings::Rim::blended;
+    auto part = [&](double phi, double f, double rho, double ap, double vol, double du) {
+      if (!blended || phi >= 1.0) return du;
+      const double kappa = set_.rim_resistance * phi / (1.0 - phi) * ap / (rho * vol);
+      return ((f + C * rho * du) / (1.0 + C / kappa) - f) / (C * rho);
+    };
     for (const Entry& e : c.u) {
-      const double du = rigid_u(p, e.d2) - s.u(e.i, e.j);
-      residual = std::max(residual, e.phi * std::abs(du));
+      const double du = part(e.phi, s.fx(e.i, e.j), m.rho_u(e.i, e.j), mr.ap_u(e.i, e.j), g.u_volume(e.i, e.j),
+                             rigid_u(p, e.d2) - s.u(e.i, e.j));
       gu_(e.i, e.j) = du;
     }
     for (const Entry& e : c.v) {
-      const double dv = rigid_v(p, e.d1) - s.v(e.i, e.j);
-      residual = std::max(residual, e.phi * std::abs(dv));
+      const double dv = part(e.phi, s.fy(e.i, e.j), m.rho_v(e.i, e.j), mr.ap_v(e.i, e.j), g.v_volume(e.i, e.j),
+                             rigid_v(p, e.d1) - s.v(e.i, e.j));
       gv_(e.i, e.j) = dv;
     }
     double G1 = 0, G2 = 0, GW = 0;
     if (p.spec.motion == Motion::free) rigid_fit(gu_, gv_, k, G1, G2, GW, &m);
-    for (const Entry& e : c.u) s.fx(e.i, e.j) += C * m.rho_u(e.i, e.j) * (gu_(e.i, e.j) - (G1 - GW * e.d2));
-    for (const Entry& e : c.v) s.fy(e.i, e.j) += C * m.rho_v(e.i, e.j) * (gv_(e.i, e.j) - (G2 + GW * e.d1));
+    // The residual: the part of the update that is not rigid (a free
+    // particle's fixed point has a rigid q, zero with the rigid rim).
+    for (const Entry& e : c.u) {
+      const double q = gu_(e.i, e.j) - (G1 - GW * e.d2);
+      residual = std::max(residual, e.phi * std::abs(q));
+      s.fx(e.i, e.j) += C * m.rho_u(e.i, e.j) * q;
+    }
+    for (const Entry& e : c.v) {
+      const double q = gv_(e.i, e.j) - (G2 + GW * e.d1);
+      residual = std::max(residual, e.phi * std::abs(q));
+      s.fy(e.i, e.j) += C * m.rho_v(e.i, e.j) * q;
+    }
   }
   if (bc_.periodic1())
     for (int j = 0; j < g.ny(); ++j) s.fx(g.nx(), j) = s.fx(0, j);

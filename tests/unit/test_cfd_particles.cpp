@@ -145,48 +145,73 @@ BOOST_AUTO_TEST_CASE(density_follows_phi_at_second_order) {
   (void)prev;
 }
 
-BOOST_AUTO_TEST_CASE(sedimenting_disc_keeps_eq_3_8_and_symmetry) {
-  // A disc (rho_P = 1.5) released in a closed 1 x 2 box, mu = 0.1, g = -10:
-  // Re ~ 1; 40 steps.
+namespace {
+struct Sediment {
+  double v = 0, y = 0, worst_hold = 0, worst_x = 0;
+  int unconverged = 0;
+  long outer_per_step = 0;
+};
+
+// A disc (rho_P = 1.5) released in a closed 1 x 2 box, mu = 0.1, g = -10:
+// Re ~ 1; 40 steps.
+Sediment sediment(RigiditySettings::Rim rim, int max_outer) {
   const Grid g(make_axis(0.0, {{1.0, 32, 1.0}}), make_axis(0.0, {{2.0, 64, 1.0}}), Geometry::planar);
   Material m(g, 1.0, 0.1);
   m.gravity2 = -10.0;
   SimpleSettings set;
   set.simplec = true;
-  // Measured: 38 outer iterations per step at relaxation 1 (27 at 1.5), all
-  // steps converged; the same v to 7 digits at both (the fixed point does
-  // not depend on it). The phi-weighted increment of eq 3.3 as written
-  // crawled at ~0.98 per iteration on the rim faces and ended 6% off in v
-  // after 50 iterations per step.
+  set.max_outer = max_outer;
   set.rigidity.relaxation = 1.0;
+  set.rigidity.rim = rim;
   SimpleSolver solver(g, Boundary::cavity(0.0), m, set, 0.1, {disc(0.5, 1.4, 0.125, 1.5)});
   FlowState s(g);
   const double weight = (1.5 - 1.0) * std::numbers::pi * 0.125 * 0.125 * 10.0;
-  double worst_hold = 0, worst_x = 0;
-  int unconverged = 0;
+  Sediment r;
   long outer = 0;
   for (int k = 0; k < 40; ++k) {
-    const StepReport r = solver.step(s, 0.005);
-    if (!r.converged) ++unconverged;
-    outer += r.outer;
+    const StepReport sr = solver.step(s, 0.005);
+    if (!sr.converged) ++r.unconverged;
+    outer += sr.outer;
     const ParticleState& p = solver.particles().particles()[0];
-    worst_hold = std::max({worst_hold, std::abs(p.hold1) / weight, std::abs(p.hold2) / weight});
-    worst_x = std::max(worst_x, std::abs(p.c1 - 0.5));
+    r.worst_hold = std::max({r.worst_hold, std::abs(p.hold1) / weight, std::abs(p.hold2) / weight});
+    r.worst_x = std::max(r.worst_x, std::abs(p.c1 - 0.5));
   }
   const ParticleState& p = solver.particles().particles()[0];
-  BOOST_TEST_MESSAGE("sedimenting disc: v = " << p.u2 << ", y = " << p.c2 << ", max |sum F| / weight = " << worst_hold
-                                              << ", max |x - 0.5| = " << worst_x << ", unconverged steps "
-                                              << unconverged << ", outer iterations per step " << outer / 40);
-  // Eq 3.8 holds per increment to round-off (previous test); over 40 steps
-  // of ~10 increments the sum stays at round-off relative to the weight.
-  BOOST_TEST(worst_hold < 1e-10);
-  // The box and the release are mirror-symmetric about x = 0.5; the solver's
-  // line sweeps are not, so x drifts at the outer tolerance level (1e-6 of
-  // u_ref per step, 40 steps: measured 3.5e-6).
-  BOOST_TEST(worst_x < 1e-5);
-  BOOST_TEST(p.u2 < 0.0);  // it falls
-  BOOST_TEST(p.c2 < 1.4);
-  BOOST_TEST(unconverged == 0);  // relaxation 1: every step converges (measured 38 iterations per step)
+  r.v = p.u2;
+  r.y = p.c2;
+  r.outer_per_step = outer / 40;
+  BOOST_TEST_MESSAGE("sedimenting disc (" << (rim == RigiditySettings::Rim::rigid ? "rigid" : "blended")
+                     << " rim, max_outer " << max_outer << "): v = " << r.v << ", y = " << r.y
+                     << ", max |sum F| / weight = " << r.worst_hold << ", max |x - 0.5| = " << r.worst_x
+                     << ", unconverged steps " << r.unconverged << ", outer iterations per step " << r.outer_per_step);
+  return r;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(sedimenting_disc_keeps_eq_3_8_and_symmetry) {
+  const Sediment rigid = sediment(RigiditySettings::Rim::rigid, 50);
+  const Sediment fast = sediment(RigiditySettings::Rim::blended, 50);
+  for (const Sediment& r : {rigid, fast}) {
+    // Eq 3.8 holds per increment to round-off (previous test); over 40 steps
+    // of ~10-50 increments the sum stays at round-off relative to the weight.
+    BOOST_TEST(r.worst_hold < 1e-10);
+    // The box and the release are mirror-symmetric about x = 0.5; the
+    // solver's line sweeps are not, so x drifts at the outer tolerance level
+    // (measured 3.5e-6 rigid, 1.7e-8 blended).
+    BOOST_TEST(r.worst_x < 1e-5);
+    BOOST_TEST(r.v < 0.0);  // it falls
+    BOOST_TEST(r.y < 1.4);
+  }
+  // The rigid rim at relaxation 1: every step converges (measured 38 outer
+  // iterations per step; the phi-weighted increment of eq 3.3 as written
+  // crawled at ~0.98 per iteration on the rim faces, 6% off in v after 50).
+  BOOST_TEST(rigid.unconverged == 0);
+  // The blended rim's outer iteration has a slow mode (measured: 377
+  // iterations per step to the 1e-6 tolerance) that does not move the disc:
+  // v after 50 iterations per step agrees with the converged one to 2e-6
+  // (measured); 1e-5 relative leaves room for round-off in the sweeps.
+  const Sediment tight = sediment(RigiditySettings::Rim::blended, 400);
+  BOOST_TEST(std::abs(fast.v - tight.v) < 1e-5 * std::abs(tight.v));
 }
 
 BOOST_AUTO_TEST_CASE(resume_with_a_particle_is_bit_identical) {

@@ -84,10 +84,27 @@ struct RigiditySettings {
   // Faces with phi below it are not forced. 0 (default): every face with
   // phi > 0, the paper's fixed point, whose rigid region is up to half a cell
   // larger than the body; 0.5 makes it about the body's size. Measured
-  // (quick grids): Stokes tube K/K_HS 1.016 (0) and 0.958 (0.5); Feng channel
+  // (quick grids, rigid rim): Stokes tube K/K_HS 1.016 (0) and 0.958 (0.5); Feng channel
   // W = 1.5 d, d/h = 20, terminal Re 5.32 (0) and 6.85 (0.5), reference 6.28:
   // the two bracket the answer.
   double min_fraction = 0;
+  // How a partly covered face (0 < phi < 1) is forced. rigid: to u_P, the
+  // paper's fixed point; the body grows by up to half a cell and its cover
+  // jumps a face at a time as it moves. A free disc between close walls then
+  // rocks (omega +-0.45 /s, 9% of its fall speed as surface speed, W = 1.5 d,
+  // d/h = 20) and falls 12% slower than a held one is dragged at the same
+  // speed. blended (default): a Brinkman resistance kappa = s phi / (1 - phi)
+  // a_P / (rho dV), F = kappa rho (u_P - u) at the fixed point, so a face the
+  // body just touches feels little and phi -> 1 is rigid; the disc above then
+  // falls steadily (omega < 2e-4 /s) and free and held agree to 1%.
+  enum class Rim { rigid, blended };
+  Rim rim = Rim::blended;
+  // s, chosen by measurement (quick grids): Stokes tube K/K_HS 0.949, 0.971,
+  // 0.991, 1.012 for s = 1, 3, 10, 100 (rigid 1.016); cylinder Re 20 C_D
+  // 2.065 at s = 10 (rigid 2.080, Dennis & Chang 2.05); held disc in the
+  // W = 1.5 d channel at d/h 20, 40, 80: 56.6, 59.9, 61.1 (s = 10), smooth
+  // first order, where the rigid rim gives 60.0, 65.0, 63.8.
+  double rim_resistance = 10.0;
   void validate() const;
 };
 
