@@ -92,18 +92,27 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # --- validation: every verify check is also a ctest test ----------------------
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
-# Open checks (written, not passing yet; see verify/src/check.cpp) are not listed:
-# cfd-settling-cylinder, cfd-feng-sedimentation, cfd-sphere-wall-drag.
+# Open checks (written, not passing yet; see verify/src/check.cpp) would not be
+# listed; there are none.
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
               infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
-              cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-cylinder-re20 cfd-cylinder-re40 cfd-stokes-tube)
+              cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-cylinder-re20 cfd-cylinder-re40 cfd-stokes-tube
+              cfd-sphere-wall-drag cfd-settling-cylinder cfd-feng-sedimentation)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()
 # The cylinder checks march ~50k cells to a steady state: ~66 s of one core at
 # Re 40 when idle (measured), more under load.
 set_tests_properties(validation.verify.cfd-cylinder-re20 validation.verify.cfd-cylinder-re40 PROPERTIES TIMEOUT 400)
+# Five steady Stokes solves on two grids: 95 s of one core (measured).
+set_tests_properties(validation.verify.cfd-sphere-wall-drag PROPERTIES TIMEOUT 400)
+# Three free-fall runs, the finest 58k cells x 600 steps: 236 s under load (measured).
+set_tests_properties(validation.verify.cfd-settling-cylinder PROPERTIES TIMEOUT 700)
+# A 6 s free fall on 15k cells and three steady held-disc runs: ~80 s (measured).
+set_tests_properties(validation.verify.cfd-feng-sedimentation PROPERTIES TIMEOUT 400)
 # The report (the README's main job) is written and says every check passed.
+# It runs every check once more on one core: ~7 min (the CFD checks), more
+# while the other tests share the machine.
 add_test(NAME validation.report COMMAND bouncekit report --out ${CMAKE_BINARY_DIR}/test-report)
-set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 600
+set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 900
                      PASS_REGULAR_EXPRESSION "every check passed")

@@ -87,10 +87,7 @@ const std::vector<Check>& all_checks() {
       {"cfd-cavity-re100", "Lid-driven cavity Re 100 against Ghia et al. 1982 (CFD core)", check_cfd_cavity_re100},
       {"cfd-cavity-re1000", "Lid-driven cavity Re 1000 against Ghia et al. 1982 (CFD core)", check_cfd_cavity_re1000},
       {"cfd-settling-cylinder", "Settling disc in a closed channel, Re_max 17 and 500 (Glowinski et al. 2001; DLM)",
-       check_cfd_settling_cylinder,
-       "Re_max 13.3 (of 17) and 288 (of 500) at d/h = 8 in the quick mode; run to t = 1.2, Re_max 13.45 (d/h 8) "
-       "and 13.74 (d/h 16), the same with 4x the outer iterations: free particles fall ~20% slow while held bodies "
-       "(cylinder, tube) are within 2% (closing note of issue 3)"},
+       check_cfd_settling_cylinder},
       {"cfd-mms-planar", "Order of accuracy, manufactured planar Stokes flow in a periodic channel (CFD core)",
        check_cfd_mms_planar},
       {"cfd-mms-axi", "Order of accuracy, manufactured axisymmetric Stokes flow in a periodic pipe (CFD core)",
@@ -102,13 +99,9 @@ const std::vector<Check>& all_checks() {
       {"cfd-stokes-tube", "Stokes drag of a sphere in a tube against Haberman-Sayre 1958 (CFD core, DLM)",
        check_cfd_stokes_tube},
       {"cfd-sphere-wall-drag", "Sphere approaching a wall at Re << 1: drag against Brenner's lambda(h) (CFD core, DLM)",
-       check_cfd_sphere_wall_drag,
-       "not measured: its fine-gap grids did not reach a steady state within 1000 s with the DLM iteration of the "
-       "time (before the rim-face fix); to be re-run"},
-      {"cfd-feng-sedimentation", "Cylinder sedimenting in a vertical channel: centreline migration, terminal Re 6.28 (DLM, moving domain)",
-       check_cfd_feng_sedimentation,
-       "terminal Re 5.32 (of 6.28 +-3%) at d/h = 20 with W = 1.5 d; it migrates to the centreline (0.004 d); "
-       "the paper-resolution run is needed (closing note of issue 3)"},
+       check_cfd_sphere_wall_drag},
+      {"cfd-feng-sedimentation", "Cylinder sedimenting in a vertical channel: centreline migration, free against held drag, terminal Re against 6.28 (DLM, moving domain)",
+       check_cfd_feng_sedimentation},
   };
   return checks;
 }

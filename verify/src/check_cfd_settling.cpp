@@ -2,12 +2,28 @@
 // channel (Glowinski et al. 2001; Wan & Turek; Wang et al. 2008), d = 0.25,
 // rho_f = 1, g = 980 (CGS, -y), released from rest at (1, 4), DLM free
 // motion (cfd/particles.hpp). Two cases, from verify/cases/:
-//   settling-cylinder-re17.toml   rho_p = 1.25, mu = 0.1:  Re_max ~ 17 (Glowinski 17.27)
-//   settling-cylinder-re500.toml  rho_p = 1.5,  mu = 0.01: Re_max ~ 500 (Glowinski ~494-503)
-// Re = rho_f d |v|max / mu. Tolerance (issue 3, item 6): 5 % of 17 and of 500.
-// The case files' grids are replaced: d/h = 8 (quick) or 16 (--full); the
-// time step and end time are the case files'. The run stops early when the
-// gap to the bottom wall falls below d (no collisions yet).
+//   settling-cylinder-re17.toml   rho_p = 1.25, mu = 0.1:  Re_max 17.27 (Glowinski)
+//   settling-cylinder-re500.toml  rho_p = 1.5,  mu = 0.01: Re_max ~494-503 (Glowinski, by grid)
+// Tolerance (issue 3, item 6): 5 % of 17 and of 500.
+//
+// The Reynolds number of these benchmarks is Re = rho_p d |v|max / mu, with
+// the particle's density. The force balance leaves no other reading: with
+// rho_f, Re 17.27 is |v| = 6.9 and a terminal drag equal to the buoyant weight
+// 12.03 means C_D = 2.0, below the unbounded cylinder's 2.2 at that Re in a
+// channel that can only add drag; Re 494 would mean C_D = 0.49 at Re ~500.
+// With rho_p they are C_D = 3.2 (Re_f 13.8) and 1.1 (Re_f 330), and our own
+// held disc in the same channel (walls and inflow at U, steady, d/h 8 to 32)
+// has drag 11.87 at U = 5.5 (the free disc's terminal speed: weight 12.03)
+// and 16.5 at U = 6.9, grid-independent to 0.6 %.
+//
+// Grids: uniform, d/h = 8 (quick) or 16 (--full) for the Re 17 case. The
+// Re 500 case is first order in h on these grids (the DLM body is up to half
+// a cell larger; measured Re_max 432 at d/h 8 and 463 at d/h 16), so it is
+// run on two grids, d/h and 2 d/h, and judged by the Richardson value
+// 2 Re(h/2) - Re(h); --full adds a third grid to measure the order. The time
+// step scales with h (the case file's dt at d/h = 8: a fixed CFL number);
+// the end time is the case file's. A run stops early when the gap to the
+// bottom wall falls below d (no collisions yet).
 // Also measured: max |sum F dV| / (buoyant weight) over the steps (eq 3.8:
 // ~0 for a free particle), the lateral drift max |x - 1| (0 by symmetry),
 // the continuity residual (round-off) and the steps whose SIMPLE/rigidity
@@ -28,7 +44,7 @@ namespace {
 
 struct SettlingRun {
   int per_d = 0;
-  double dt = 0, re_max = 0, t_max = 0, hold_rel = 0, drift = 0, continuity = 0, seconds = 0, t_end = 0;
+  double dt = 0, rho_ratio = 1, re_max = 0, t_max = 0, hold_rel = 0, drift = 0, continuity = 0, seconds = 0, t_end = 0;
   long steps = 0, unconverged = 0, outer = 0;
   std::vector<double> t, v, y, re;
 };
@@ -51,9 +67,10 @@ SettlingRun run_settling(const std::string& file, int per_d) {
   solver.particles().impose_rigid_velocity(g, s);
   SettlingRun r;
   r.per_d = per_d;
-  r.dt = c.dt ? *c.dt : 1e-3;
+  r.dt = (c.dt ? *c.dt : 1e-3) * 8.0 / per_d;  // the case file's dt is for d/h = 8
   const ParticleState& p0 = solver.particles().particles()[0];
   const double x0 = p0.c1;
+  r.rho_ratio = c.density / p0.spec.density;
   const double weight = std::abs((p0.mass - c.density * p0.volume) * c.gravity2);
   while (s.t < c.t_end - 1e-9 * r.dt) {
     const StepReport sr = solver.step(s, r.dt);
@@ -61,7 +78,7 @@ SettlingRun run_settling(const std::string& file, int per_d) {
     ++r.steps;
     r.outer += sr.outer;
     if (!sr.converged) ++r.unconverged;
-    const double re = c.density * d * std::abs(p.u2) / c.viscosity;
+    const double re = p.spec.density * d * std::abs(p.u2) / c.viscosity;  // rho_p: see the header
     if (re > r.re_max) {
       r.re_max = re;
       r.t_max = s.t;
@@ -80,60 +97,107 @@ SettlingRun run_settling(const std::string& file, int per_d) {
   return r;
 }
 
+// Observed order from three grids h1 > h2 > h3 (any ratios): solves
+// (R2 - R1) / (R3 - R2) = (h1^p - h2^p) / (h2^p - h3^p) for p by bisection.
+double observed_order3(double h1, double h2, double h3, double r1, double r2, double r3) {
+  const double target = (r2 - r1) / (r3 - r2);
+  auto f = [&](double q) { return (std::pow(h1, q) - std::pow(h2, q)) / (std::pow(h2, q) - std::pow(h3, q)) - target; };
+  double lo = 0.1, hi = 6.0;
+  if (!(f(lo) * f(hi) < 0)) return NAN;  // not monotone convergence
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (f(lo) * f(mid) <= 0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 CheckResult check_cfd_settling_cylinder(const CheckContext& ctx) {
-  const int per_d = ctx.full ? 16 : 8;
-  CheckResult res;
-  const struct {
+  struct Case {
     const char* file;
-    double re;
-  } cases[] = {{"settling-cylinder-re17.toml", 17.0}, {"settling-cylinder-re500.toml", 500.0}};
+    double re;              // expected Re_max
+    const char* reference;  // where it comes from
+    std::vector<int> per_d;  // grids, coarse to fine
+  };
+  const std::vector<Case> cases{
+      {"settling-cylinder-re17.toml", 17.27, "Glowinski et al. 2001: 17.27 (issue 3: ~17 within 5 %)",
+       {ctx.full ? 16 : 8}},
+      {"settling-cylinder-re500.toml", 500.0, "issue 3: ~500 within 5 % (Glowinski et al. 2001: ~494-503 by grid)",
+       ctx.full ? std::vector<int>{8, 16, 24} : std::vector<int>{8, 16}}};
+  CheckResult res;
   std::string summary = "Settling disc d = 0.25 in a closed 2 x 6 channel (Glowinski et al. 2001), DLM free motion, "
-                        "uniform MAC grid d/h = " + std::to_string(per_d) + ".";
-  std::string dat = "# bouncekit verify cfd-settling-cylinder: t, v, y, Re per case (blocks)\n";
-  char buf[600];
+                        "uniform MAC grids, dt scaled with h; Re = rho_p d |v|max / mu.";
+  std::string dat = "# bouncekit verify cfd-settling-cylinder: t, v, y, Re per run (blocks: the Re 17 case, then the "
+                    "Re 500 case coarse to fine)\n";
+  char buf[700];
   for (const auto& cs : cases) {
-    const SettlingRun r = run_settling(cs.file, per_d);
-    std::snprintf(buf, sizeof buf,
-                  " Re %g case: dt %g, %ld steps to t = %.4g (%ld outer iterations, %ld steps not converged), "
-                  "Re_max %.4g at t = %.4g, %.3g s wall.",
-                  cs.re, r.dt, r.steps, r.t_end, r.outer, r.unconverged, r.re_max, r.t_max, r.seconds);
-    summary += buf;
+    std::vector<SettlingRun> runs;
+    for (int n : cs.per_d) runs.push_back(run_settling(cs.file, n));
     const std::string tag = "Re " + std::to_string(int(cs.re)) + ": ";
-    res.items.push_back({tag + "Re_max = rho_f d |v|max / mu", r.re_max, cs.re, 0.05, Compare::rel,
-                         "issue 3, item 6: within 5 % (Glowinski et al. 2001: 17.27; ~494-503)"});
-    res.items.push_back({tag + "time of Re_max", r.t_max, NAN, NAN, Compare::report, "s"});
-    res.items.push_back({tag + "max |sum F dV| / buoyant weight", r.hold_rel, 1e-6, 0.0, Compare::below,
-                         "eq 3.8: zero net rigidity force on a free particle (round-off)"});
-    res.items.push_back({tag + "lateral drift max |x - 1|", r.drift, NAN, NAN, Compare::report,
-                         "0 by symmetry; the Gauss-Seidel sweeps are not mirror-symmetric"});
-    res.items.push_back({tag + "largest end-of-step continuity residual", r.continuity, 1e-12, 0.0, Compare::below,
-                         "direct p' solve: round-off"});
-    res.items.push_back({tag + "steps not converged within max_outer", double(r.unconverged), NAN, NAN,
-                         Compare::report, "of " + std::to_string(r.steps) + " (the rigidity residual)"});
-    for (std::size_t k = 0; k < r.t.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.6g,%.8g,%.8g,%.8g\n", r.t[k], r.v[k], r.y[k], r.re[k]);
-      dat += buf;
+    for (const SettlingRun& r : runs) {
+      std::snprintf(buf, sizeof buf,
+                    " Re %g case, d/h = %d: dt %g, %ld steps to t = %.4g (%ld outer iterations, %ld steps not "
+                    "converged), Re_max %.4g (rho_f: %.4g) at t = %.4g, %.3g s wall.",
+                    cs.re, r.per_d, r.dt, r.steps, r.t_end, r.outer, r.unconverged, r.re_max,
+                    r.re_max * r.rho_ratio, r.t_max, r.seconds);
+      summary += buf;
+      const std::string g = tag + "d/h " + std::to_string(r.per_d) + ": ";
+      const bool judged = runs.size() == 1;
+      res.items.push_back({g + "Re_max = rho_p d |v|max / mu", r.re_max, cs.re, judged ? 0.05 : NAN,
+                           judged ? Compare::rel : Compare::report,
+                           judged ? std::string(cs.reference) : "first order in h: judged by its extrapolation"});
+      res.items.push_back({g + "time of Re_max", r.t_max, NAN, NAN, Compare::report, "s"});
+      res.items.push_back({g + "max |sum F dV| / buoyant weight", r.hold_rel, 1e-6, 0.0, Compare::below,
+                           "eq 3.8: zero net rigidity force on a free particle (round-off)"});
+      res.items.push_back({g + "lateral drift max |x - 1|", r.drift, NAN, NAN, Compare::report,
+                           "0 by symmetry; the Gauss-Seidel sweeps are not mirror-symmetric"});
+      res.items.push_back({g + "largest end-of-step continuity residual", r.continuity, 1e-12, 0.0, Compare::below,
+                           "direct p' solve: round-off"});
+      res.items.push_back({g + "steps not converged within max_outer", double(r.unconverged), NAN, NAN,
+                           Compare::report, "of " + std::to_string(r.steps) + " (the rigidity residual)"});
+      for (std::size_t k = 0; k < r.t.size(); ++k) {
+        std::snprintf(buf, sizeof buf, "%.6g,%.8g,%.8g,%.8g\n", r.t[k], r.v[k], r.y[k], r.re[k]);
+        dat += buf;
+      }
+      dat += "\n\n";
     }
-    dat += "\n\n";
+    if (runs.size() >= 2) {
+      const SettlingRun& c1 = runs[runs.size() - 2];
+      const SettlingRun& c2 = runs.back();
+      double order = 1.0;  // the DLM body's half-cell inflation: first order
+      if (runs.size() >= 3) {
+        const SettlingRun& c0 = runs[runs.size() - 3];
+        order = observed_order3(1.0 / c0.per_d, 1.0 / c1.per_d, 1.0 / c2.per_d, c0.re_max, c1.re_max, c2.re_max);
+        res.items.push_back({tag + "observed order of Re_max in h", order, NAN, NAN, Compare::report,
+                             "from the three finest grids"});
+        if (!std::isfinite(order)) order = 1.0;
+      }
+      const double ratio = double(c2.per_d) / c1.per_d;
+      const double rich = c2.re_max + (c2.re_max - c1.re_max) / (std::pow(ratio, order) - 1);
+      std::snprintf(buf, sizeof buf, "Richardson Re_max from d/h %d and %d (order %.3g)", c1.per_d, c2.per_d, order);
+      res.items.push_back({tag + buf, rich, cs.re, 0.05, Compare::rel, cs.reference});
+    }
   }
   res.summary = summary;
   if (!ctx.report_dir.empty()) {
+    const int n500 = int(cases[1].per_d.size());
+    const std::string fine = "index " + std::to_string(n500);  // the finest Re 500 run
     Figure f;
-    f.title = "Settling disc (Glowinski et al. 2001), d/h = " + std::to_string(per_d) + ": Re(t) and y(t)";
+    f.title = "Settling disc (Glowinski et al. 2001): Re(t) and y(t); Re 500 case at d/h = " +
+              std::to_string(cases[1].per_d.back());
     f.xlabel = "t [s]";
-    f.ylabel = "Re = rho_f d |v| / mu";
+    f.ylabel = "Re = rho_p d |v| / mu, over the expected maximum";
     f.ylabel2 = "y [cm]";
     f.multiplot_two_rows = true;
     f.size = "900,800";
     f.key = "bottom right";
     f.preamble = {"set datafile separator ','"};
     const std::string file = "settling_cylinder.dat";
-    f.series.push_back({file, "1:($4/17)", "Re / 17, rho_p 1.25, mu 0.1", "lines lw 2", "index 0"});
-    f.series.push_back({file, "1:($4/500)", "Re / 500, rho_p 1.5, mu 0.01", "lines lw 2", "index 1"});
+    f.series.push_back({file, "1:($4/17.27)", "Re / 17.27, rho_p 1.25, mu 0.1", "lines lw 2", "index 0"});
+    f.series.push_back({file, "1:($4/500)", "Re / 500, rho_p 1.5, mu 0.01", "lines lw 2", fine});
     f.series.push_back({file, "1:3", "y, Re 17 case", "lines lw 2", "index 0"});
-    f.series.push_back({file, "1:3", "y, Re 500 case", "lines lw 2", "index 1"});
+    f.series.push_back({file, "1:3", "y, Re 500 case", "lines lw 2", fine});
     f.panel_of = {0, 0, 1, 1};
     res.figures.push_back(draw_figure(ctx, file, dat, "settling_cylinder.png", f,
                                       "Settling disc: Re(t) over its expected maximum, and the height y(t)."));
