@@ -116,3 +116,7 @@ set_tests_properties(validation.verify.cfd-feng-sedimentation PROPERTIES TIMEOUT
 add_test(NAME validation.report COMMAND bouncekit report --out ${CMAKE_BINARY_DIR}/test-report)
 set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 900
                      PASS_REGULAR_EXPRESSION "every check passed")
+# The longest tests first (ctest -j2 has no timings in a fresh clone): there
+# the report started last and the suite took 737 s, the report alone 505 s.
+set_tests_properties(validation.report PROPERTIES COST 1000)
+set_tests_properties(validation.verify.cfd-settling-cylinder PROPERTIES COST 500)

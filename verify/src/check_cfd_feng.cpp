@@ -16,9 +16,10 @@
 // Items:
 //   - terminal Re = rho_f d |V| / mu, reported against 6.28. Issue 3 asks for
 //     6.28 within 3% and, if W = 1.5 d cannot reach it, for W = 4 d as well
-//     (--full) with both reported. It cannot: the held disc below needs ~7%
+//     (--full) with both reported. It cannot: the held disc below needs 7-9%
 //     more than the buoyant weight at the speed of Re 6.28 once its drag is
-//     extrapolated to h = 0 (the paper's parameters give Re ~5.9);
+//     extrapolated to h = 0, and the free disc on the paper's grid settles
+//     at Re 5.870 (measured, 6 s, blended rim);
 //   - a held disc on the same grid, in its own frame, towed at the free
 //     disc's terminal speed: its drag is the buoyant weight within 2% (free
 //     and held are the same body; the rigid DLM rim failed this by 12%: the
@@ -278,7 +279,7 @@ CheckResult check_cfd_feng_sedimentation(const CheckContext& ctx) {
       "W = 1.5 d. It cannot: the held disc's drag at the speed of Re 6.28 exceeds the buoyant weight once "
       "extrapolated to h = 0 (measured: by 9.5% from d/h 20 and 40 with order 1; by 6.9% from d/h 20, 40, 80 with "
       "the observed order 1.46; the rigid DLM rim's noisier sequence points to the same limit), so these "
-      "parameters give a terminal Re of 5.7-5.9. The free disc's Re on a coarse grid is the grid's, not the paper's.");
+      "parameters give a terminal Re of 5.7-5.9 (the free disc on the paper's grid: 5.870). The free disc's Re on a coarse grid is the grid's, not the paper's.");
   std::vector<const FengRun*> runs{&a};
   FengRun b;
   if (ctx.full) {
