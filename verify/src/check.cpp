@@ -1,6 +1,11 @@
 #include "bouncekit/verify/check.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <numeric>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -69,7 +74,8 @@ FigureRef draw_figure(const CheckContext& ctx, const std::string& data_file, con
 }
 
 const std::vector<Check>& all_checks() {
-  static const std::vector<Check> checks{
+  static const std::vector<Check> checks = [] {
+    std::vector<Check> v{
       {"brenner", "Brenner's drag series (eq 5.6) against its limits and a table", check_brenner},
       {"added-mass", "Added-mass fit (eq 5.4) against Milne-Thomson's form", check_added_mass},
       {"roughness-log", "Slope of eps against ln h_min is inversely proportional to St (§5.3)", check_roughness_log},
@@ -102,7 +108,18 @@ const std::vector<Check>& all_checks() {
        check_cfd_sphere_wall_drag},
       {"cfd-feng-sedimentation", "Cylinder sedimenting in a vertical channel: centreline migration, free against held drag, terminal Re against 6.28 (DLM, moving domain)",
        check_cfd_feng_sedimentation},
-  };
+    };
+    // Quick-mode seconds on one core, measured in the report of a fresh clone
+    // (2026-12-15, ctest -j2): the order of run_checks on several workers.
+    const std::pair<const char*, double> cost[] = {
+        {"cfd-settling-cylinder", 265}, {"cfd-sphere-wall-drag", 92}, {"cfd-feng-sedimentation", 71},
+        {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
+        {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3}};
+    for (Check& c : v)
+      for (const auto& [name, s] : cost)
+        if (c.name == name) c.cost_s = s;
+    return v;
+  }();
   return checks;
 }
 
@@ -129,15 +146,44 @@ std::vector<CheckResult> run_checks(const std::vector<std::string>& names, const
       selected.push_back(found);
     }
   }
-  std::vector<CheckResult> out;
-  for (const Check* c : selected) {
+  // Each check is serial inside (its sweeps use ctx.jobs threads when run
+  // alone); several checks run side by side on ctx.jobs workers, the
+  // costliest first, so the longest check starts at once and the others fill
+  // the remaining workers. The results keep the selection order.
+  std::vector<CheckResult> out(selected.size());
+  std::vector<std::exception_ptr> failed(selected.size());
+  auto run_one = [&](std::size_t k, const CheckContext& c_ctx) {
     const auto t0 = std::chrono::steady_clock::now();
-    CheckResult r = c->run(ctx);
-    r.name = c->name;
-    r.title = c->title;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    out.push_back(std::move(r));
+    try {
+      CheckResult r = selected[k]->run(c_ctx);
+      r.name = selected[k]->name;
+      r.title = selected[k]->title;
+      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out[k] = std::move(r);
+    } catch (...) {
+      failed[k] = std::current_exception();
+    }
+  };
+  const std::size_t workers = std::min<std::size_t>(std::max(1, ctx.jobs), selected.size());
+  if (workers <= 1) {
+    for (std::size_t k = 0; k < selected.size(); ++k) run_one(k, ctx);
+  } else {
+    std::vector<std::size_t> order(selected.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return selected[a]->cost_s > selected[b]->cost_s; });
+    CheckContext inner = ctx;
+    inner.jobs = 1;  // the workers already fill the machine
+    std::atomic<std::size_t> next{0};
+    std::vector<std::jthread> pool;
+    for (std::size_t w = 0; w < workers; ++w)
+      pool.emplace_back([&] {
+        for (std::size_t i; (i = next.fetch_add(1)) < order.size();) run_one(order[i], inner);
+      });
+    pool.clear();  // joins
   }
+  for (std::size_t k = 0; k < selected.size(); ++k)
+    if (failed[k]) std::rethrow_exception(failed[k]);
   return out;
 }
 

@@ -64,6 +64,9 @@ struct Check {
   // or the report, which lists it as open: a failing check is not hidden
   // inside a green suite, and a green suite is not faked by a weak tolerance.
   std::string open_reason{};
+  // Quick-mode wall time on one core [s], measured: the order in which
+  // run_checks starts checks on several workers (costliest first).
+  double cost_s = 1.0;
 };
 
 // A check's figure: writes `data` as ctx.figure_dir()/data_file, points the
