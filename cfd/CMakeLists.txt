@@ -12,6 +12,7 @@ add_library(bouncekit_cfd
   src/momentum.cpp
   src/pressure.cpp
   src/particles.cpp
+  src/collision.cpp
   src/simple.cpp
   src/steady.cpp
   src/probe.cpp
@@ -19,4 +20,4 @@ add_library(bouncekit_cfd
   src/case.cpp
   src/run.cpp)
 target_include_directories(bouncekit_cfd PUBLIC include)
-target_link_libraries(bouncekit_cfd PUBLIC bouncekit_core PRIVATE bouncekit_warnings Eigen3::Eigen)
+target_link_libraries(bouncekit_cfd PUBLIC bouncekit_core PUBLIC Eigen3::Eigen PRIVATE bouncekit_warnings)

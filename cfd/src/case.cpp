@@ -233,6 +233,23 @@ CfdCase load_case(const std::filesystem::path& file) {
     P.emplace_back("dlm.rim", c.simple.rigidity.rim == RigiditySettings::Rim::rigid ? "rigid" : "blended");
     P.emplace_back("dlm.rim_resistance", exact(c.simple.rigidity.rim_resistance));
   }
+  if (auto d = root.optional_table("collision")) {
+    if (c.particles.empty()) throw InputError(d->where("h_min") + ": [collision] needs particles, and the case has none");
+    CollisionSettings& col = c.simple.collision;
+    col.enabled = true;
+    double r_min = kInf;
+    for (const ParticleSpec& sp : c.particles) r_min = std::min(r_min, sp.radius);
+    col.h_min = d->real("h_min", 0.0, r_min);
+    col.e_dc = d->real("e_dc", 0.0, 1.0);
+    col.catch_fraction = d->real("catch_fraction", 1e-6, 0.5, col.catch_fraction);
+    d->reject_unknown_keys();
+    for (std::size_t k = 0; k < c.particles.size(); ++k)
+      if (c.particles[k].motion != Motion::free && c.particles.size() == 1)
+        throw InputError(d->where("h_min") + ": [collision] needs a free particle (particle 1 is prescribed)");
+    P.emplace_back("collision.h_min", exact(col.h_min));
+    P.emplace_back("collision.e_dc", exact(col.e_dc));
+    P.emplace_back("collision.catch_fraction", exact(col.catch_fraction));
+  }
   if (auto f = root.optional_table("frame")) {
     FrameSpec& fr = c.frame;
     fr.enabled = true;

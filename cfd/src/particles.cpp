@@ -22,10 +22,11 @@ void RigiditySettings::validate() const {
 }
 
 ParticleSystem::ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, std::vector<ParticleSpec> specs,
-                               RigiditySettings set)
+                               RigiditySettings set, CollisionSettings collision, double gravity1, double gravity2)
     : geometry_(g.geometry()), bc_(bc), lo1_(g.x().lo()), hi1_(g.x().hi()), lo2_(g.y().lo()), hi2_(g.y().hi()),
-      rho_f_(rho_f), set_(set), phi_cell_(g), gu_(g), gv_(g) {
+      rho_f_(rho_f), gravity1_(gravity1), gravity2_(gravity2), set_(set), col_(collision), phi_cell_(g) {
   set_.validate();
+  col_.validate();
   const bool axi = geometry_ == Geometry::axisymmetric;
   const double pi = std::numbers::pi;
   for (std::size_t k = 0; k < specs.size(); ++k) {
@@ -51,16 +52,29 @@ ParticleSystem::ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, 
     p_.push_back(s);
   }
   cover_.resize(p_.size());
+  qu_.resize(p_.size());
+  qv_.resize(p_.size());
   for (std::size_t k = 0; k < p_.size(); ++k) compute_cover(g, k);
   refresh_cell_fraction(g);
+  double r_min = std::numeric_limits<double>::infinity();
+  for (const ParticleState& q : p_) r_min = std::min(r_min, q.spec.radius);
+  window_ = col_.enabled ? col_.window(r_min) : 0.0;
   for (std::size_t k = 0; k < p_.size(); ++k) {
     p_[k].gap = gap_of(k);
     if (p_[k].gap < 0) throw InputError("particle " + std::to_string(k + 1) + ": overlaps another particle");
+    if (col_.enabled && p_[k].gap < col_.h_min)
+      throw InputError("particle " + std::to_string(k + 1) + ": starts closer than h_min = " + fmt_g(col_.h_min) +
+                       " to a wall or particle (gap " + fmt_g(p_[k].gap) + ")");
   }
 }
 
-void ParticleSystem::restore(const Grid& g, const std::vector<ParticleState>& states) {
+void ParticleSystem::restore(const Grid& g, const std::vector<ParticleState>& states, std::vector<Contact> contacts) {
   if (states.size() != p_.size()) throw InputError("checkpoint: the number of particles differs from the case");
+  for (const Contact& c : contacts)
+    if (c.a < 0 || std::size_t(c.a) >= p_.size() || (!is_wall(c.b) && std::size_t(c.b) >= p_.size()) ||
+        (is_wall(c.b) && wall_side(c.b) > 3))
+      throw InputError("checkpoint: a contact names a particle or wall the case does not have");
+  contacts_ = std::move(contacts);
   for (std::size_t k = 0; k < p_.size(); ++k) {
     const ParticleSpec spec = p_[k].spec;
     p_[k] = states[k];
@@ -145,22 +159,46 @@ void ParticleSystem::begin_step() {
     u2_old_[k] = p_[k].u2;
     om_old_[k] = p_[k].omega;
   }
+  u1_pos_ = u1_old_;
+  u2_pos_ = u2_old_;
+  gap0_.clear();
+  if (col_.enabled)
+    for (const Approach& a : approaches()) gap0_.push_back(a.gap);
+  // A contact's jump happens at t_c, the start of its first step (eqs 4.9-4.10):
+  // the position update starts from the velocities after it.
+  const std::vector<ContactRow> rows = contact_rows(true);
+  if (rows.empty()) return;
+  std::vector<Eigen::Vector3d> x(p_.size());
+  std::vector<Eigen::Matrix3d> kinv(p_.size(), Eigen::Matrix3d::Zero());
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    x[k] = Eigen::Vector3d(p_[k].u1, p_[k].u2, p_[k].omega);
+    if (p_[k].spec.motion == Motion::free) kinv[k].diagonal() << 1 / p_[k].mass, 1 / p_[k].mass, 0;
+  }
+  solve_contacts(x, kinv, rows);
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    u1_pos_[k] = x[k][0];
+    u2_pos_[k] = x[k][1];
+  }
 }
 
 void ParticleSystem::shift_velocity(int axis, double du) {
   for (std::size_t k = 0; k < p_.size(); ++k) {
     (axis == 1 ? p_[k].u1 : p_[k].u2) += du;
     if (k < u1_old_.size()) (axis == 1 ? u1_old_[k] : u2_old_[k]) += du;
+    if (k < u1_pos_.size()) (axis == 1 ? u1_pos_[k] : u2_pos_[k]) += du;
   }
 }
 
-// Eq 3.7 as the weighted least-squares rigid fit (see the header).
-void ParticleSystem::rigid_fit(const XFaceField& a, const YFaceField& b, std::size_t k, double& U1, double& U2,
-                               double& W, const Material* by_density) const {
+// Eq 3.7 as the weighted least-squares rigid fit (see the header): the normal
+// equations of min sum w (fu - U1 + omega d2)^2 + sum w (fv - U2 - omega d1)^2.
+template <class FU, class FV>
+void ParticleSystem::moments(std::size_t k, FU&& fu, FV&& fv, const Material* by_density, Eigen::Matrix3d& A,
+                             Eigen::Vector3d& b) const {
   const Cover& c = cover_[k];
   double wu = 0, wv = 0, su = 0, sv = 0, wu_d2 = 0, wv_d1 = 0, i2 = 0, mom = 0;
-  for (const Entry& e : c.u) {
-    const double u = a(e.i, e.j);
+  for (std::size_t n = 0; n < c.u.size(); ++n) {
+    const Entry& e = c.u[n];
+    const double u = fu(n, e);
     const double w = by_density ? e.w / e.phi * by_density->rho_u(e.i, e.j) : e.w;
     wu += w;
     su += w * u;
@@ -168,8 +206,9 @@ void ParticleSystem::rigid_fit(const XFaceField& a, const YFaceField& b, std::si
     i2 += w * e.d2 * e.d2;
     mom -= w * e.d2 * u;
   }
-  for (const Entry& e : c.v) {
-    const double v = b(e.i, e.j);
+  for (std::size_t n = 0; n < c.v.size(); ++n) {
+    const Entry& e = c.v[n];
+    const double v = fv(n, e);
     const double w = by_density ? e.w / e.phi * by_density->rho_v(e.i, e.j) : e.w;
     wv += w;
     sv += w * v;
@@ -178,15 +217,23 @@ void ParticleSystem::rigid_fit(const XFaceField& a, const YFaceField& b, std::si
     mom += w * e.d1 * v;
   }
   if (!(wu > 0)) throw NumericalError("particle " + std::to_string(k + 1) + ": covers no u-face (smaller than a cell?)");
-  if (geometry_ == Geometry::axisymmetric) {
-    U1 = su / wu;
-    U2 = 0;
-    W = 0;
+  if (geometry_ == Geometry::axisymmetric) {  // a sphere on the axis: U1 only
+    A = Eigen::Matrix3d::Identity();
+    A(0, 0) = wu;
+    b = Eigen::Vector3d(su, 0, 0);
     return;
   }
-  Eigen::Matrix3d A;
   A << wu, 0, -wu_d2, 0, wv, wv_d1, -wu_d2, wv_d1, i2;
-  const Eigen::Vector3d x = A.ldlt().solve(Eigen::Vector3d(su, sv, mom));
+  b = Eigen::Vector3d(su, sv, mom);
+}
+
+void ParticleSystem::rigid_fit(const XFaceField& a, const YFaceField& b, std::size_t k, double& U1, double& U2,
+                               double& W, const Material* by_density) const {
+  Eigen::Matrix3d A;
+  Eigen::Vector3d r;
+  moments(k, [&](std::size_t, const Entry& e) { return a(e.i, e.j); },
+          [&](std::size_t, const Entry& e) { return b(e.i, e.j); }, by_density, A, r);
+  const Eigen::Vector3d x = A.ldlt().solve(r);
   U1 = x[0];
   U2 = x[1];
   W = x[2];
@@ -194,10 +241,54 @@ void ParticleSystem::rigid_fit(const XFaceField& a, const YFaceField& b, std::si
 
 double ParticleSystem::rigidify(const Grid& g, const MomentumResult& mr, const Material& m, double u_ref,
                                 FlowState& s) {
-  double residual = 0;
+  // Rigidity: each free particle's velocity, eq 3.7 (eqs 4.2-4.3, 4.11-4.12 in contact).
+  for (std::size_t k = 0; k < p_.size(); ++k)
+    if (p_[k].spec.motion == Motion::free) rigid_fit(s, k, p_[k].u1, p_[k].u2, p_[k].omega);
+  // Collision: the normal velocities of the particles in contact (eqs 4.1, 4.4-4.5; 4.9-4.10, 4.13-4.14).
+  constrain_contact_velocities();
+  // Force: F += C rho (u_R - u) on the covered faces (eqs 3.3-3.5).
+  return update_rigidity_force(g, mr, m, u_ref, s);
+}
+
+std::vector<ContactRow> ParticleSystem::contact_rows(bool velocities) const {
+  std::vector<ContactRow> rows;
+  for (const Contact& c : contacts_)
+    if (c.active) rows.push_back({c.a, c.b, Eigen::Vector2d(c.n1, c.n2), velocities && c.jump ? c.w_jump : 0.0});
+  return rows;
+}
+
+void ParticleSystem::constrain_contact_velocities() {
+  const std::vector<ContactRow> rows = contact_rows(true);
+  if (rows.empty()) return;
+  std::vector<Eigen::Vector3d> x(p_.size());
+  std::vector<Eigen::Matrix3d> kinv(p_.size(), Eigen::Matrix3d::Zero());
   for (std::size_t k = 0; k < p_.size(); ++k) {
-    ParticleState& p = p_[k];
-    if (p.spec.motion == Motion::free) rigid_fit(s, k, p.u1, p.u2, p.omega);
+    x[k] = Eigen::Vector3d(p_[k].u1, p_[k].u2, p_[k].omega);
+    // A normal impulse J changes U by J n / M and not omega (frictionless, through the centre).
+    if (p_[k].spec.motion == Motion::free) kinv[k].diagonal() << 1 / p_[k].mass, 1 / p_[k].mass, 0;
+  }
+  solve_contacts(x, kinv, rows);
+  for (std::size_t k = 0; k < p_.size(); ++k)
+    if (p_[k].spec.motion == Motion::free) {
+      p_[k].u1 = x[k][0];
+      p_[k].u2 = x[k][1];
+    }
+}
+
+double ParticleSystem::update_rigidity_force(const Grid& g, const MomentumResult& mr, const Material& m, double u_ref,
+                                             FlowState& s) {
+  // The increment: C rho (u_P - u) on every covered face (see the header: eq
+  // 3.3's C rho_P phi (u_P - u) divided by phi, the same fixed point), made
+  // zero-sum for a free particle by removing its rho dV-weighted rigid part.
+  // With the blended rim a partly covered face takes the implicit step
+  // F' = (F + C rho (u_P - u)) / (1 + C / kappa) instead (RigiditySettings):
+  // its velocity part q = (F' - F) / (C rho).
+  const bool blended = set_.rim == RigiditySettings::Rim::blended;
+  std::vector<double> C(p_.size());
+  std::vector<Eigen::Vector3d> x(p_.size(), Eigen::Vector3d::Zero());  // the rigid part of each increment
+  std::vector<Eigen::Matrix3d> kinv(p_.size(), Eigen::Matrix3d::Zero());
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    const ParticleState& p = p_[k];
     const Cover& c = cover_[k];
     // C: the phi-weighted mean of a_P / (rho V) over the particle's faces.
     double num = 0, den = 0;
@@ -209,42 +300,53 @@ double ParticleSystem::rigidify(const Grid& g, const MomentumResult& mr, const M
       num += e.w * mr.ap_v(e.i, e.j) / (m.rho_v(e.i, e.j) * g.v_volume(e.i, e.j));
       den += e.w;
     }
-    const double C = set_.relaxation * num / den;
-    // The increment: C rho (u_P - u) on every covered face (see the header: eq
-    // 3.3's C rho_P phi (u_P - u) divided by phi, the same fixed point), made
-    // zero-sum for a free particle by removing its rho dV-weighted rigid part.
-    // With the blended rim a partly covered face takes the implicit step
-    // F' = (F + C rho (u_P - u)) / (1 + C / kappa) instead (RigiditySettings):
-    // its velocity part q = (F' - F) / (C rho).
-    const bool blended = set_.rim == RigiditySettings::Rim::blended;
+    C[k] = set_.relaxation * num / den;
     auto part = [&](double phi, double f, double rho, double ap, double vol, double du) {
       if (!blended || phi >= 1.0) return du;
       const double kappa = set_.rim_resistance * phi / (1.0 - phi) * ap / (rho * vol);
-      return ((f + C * rho * du) / (1.0 + C / kappa) - f) / (C * rho);
+      return ((f + C[k] * rho * du) / (1.0 + C[k] / kappa) - f) / (C[k] * rho);
     };
-    for (const Entry& e : c.u) {
-      const double du = part(e.phi, s.fx(e.i, e.j), m.rho_u(e.i, e.j), mr.ap_u(e.i, e.j), g.u_volume(e.i, e.j),
-                             rigid_u(p, e.d2) - s.u(e.i, e.j));
-      gu_(e.i, e.j) = du;
+    qu_[k].resize(c.u.size());
+    qv_[k].resize(c.v.size());
+    for (std::size_t n = 0; n < c.u.size(); ++n) {
+      const Entry& e = c.u[n];
+      qu_[k][n] = part(e.phi, s.fx(e.i, e.j), m.rho_u(e.i, e.j), mr.ap_u(e.i, e.j), g.u_volume(e.i, e.j),
+                       rigid_u(p, e.d2) - s.u(e.i, e.j));
     }
-    for (const Entry& e : c.v) {
-      const double dv = part(e.phi, s.fy(e.i, e.j), m.rho_v(e.i, e.j), mr.ap_v(e.i, e.j), g.v_volume(e.i, e.j),
-                             rigid_v(p, e.d1) - s.v(e.i, e.j));
-      gv_(e.i, e.j) = dv;
+    for (std::size_t n = 0; n < c.v.size(); ++n) {
+      const Entry& e = c.v[n];
+      qv_[k][n] = part(e.phi, s.fy(e.i, e.j), m.rho_v(e.i, e.j), mr.ap_v(e.i, e.j), g.v_volume(e.i, e.j),
+                       rigid_v(p, e.d1) - s.v(e.i, e.j));
     }
-    double G1 = 0, G2 = 0, GW = 0;
-    if (p.spec.motion == Motion::free) rigid_fit(gu_, gv_, k, G1, G2, GW, &m);
-    // The residual: the part of the update that is not rigid (a free
-    // particle's fixed point has a rigid q, zero with the rigid rim).
-    for (const Entry& e : c.u) {
-      const double q = gu_(e.i, e.j) - (G1 - GW * e.d2);
+    if (p.spec.motion != Motion::free) continue;
+    Eigen::Matrix3d A;
+    Eigen::Vector3d b;
+    moments(k, [&](std::size_t n, const Entry&) { return qu_[k][n]; },
+            [&](std::size_t n, const Entry&) { return qv_[k][n]; }, &m, A, b);
+    x[k] = A.ldlt().solve(b);
+    kinv[k] = (C[k] * A).inverse();  // the increment's force moments are C A x
+  }
+  // In contact the increments may carry a normal force between the bodies
+  // (the contact force), equal and opposite for a pair: the rigid part removed
+  // has one normal velocity for the pair, and none along a wall's normal.
+  solve_contacts(x, kinv, contact_rows(false));
+  // The residual: the part of the update that is not rigid (a free
+  // particle's fixed point has a rigid q, zero with the rigid rim).
+  double residual = 0;
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    const Cover& c = cover_[k];
+    const double G1 = x[k][0], G2 = x[k][1], GW = x[k][2];
+    for (std::size_t n = 0; n < c.u.size(); ++n) {
+      const Entry& e = c.u[n];
+      const double q = qu_[k][n] - (G1 - GW * e.d2);
       residual = std::max(residual, e.phi * std::abs(q));
-      s.fx(e.i, e.j) += C * m.rho_u(e.i, e.j) * q;
+      s.fx(e.i, e.j) += C[k] * m.rho_u(e.i, e.j) * q;
     }
-    for (const Entry& e : c.v) {
-      const double q = gv_(e.i, e.j) - (G2 + GW * e.d1);
+    for (std::size_t n = 0; n < c.v.size(); ++n) {
+      const Entry& e = c.v[n];
+      const double q = qv_[k][n] - (G2 + GW * e.d1);
       residual = std::max(residual, e.phi * std::abs(q));
-      s.fy(e.i, e.j) += C * m.rho_v(e.i, e.j) * q;
+      s.fy(e.i, e.j) += C[k] * m.rho_v(e.i, e.j) * q;
     }
   }
   if (bc_.periodic1())
@@ -259,7 +361,9 @@ void ParticleSystem::carry_force(const Grid& g, FlowState& s) const {
     const Cover& c = cover_[k];
     for (const Entry& e : c.u) fx(e.i, e.j) = s.fx(e.i, e.j);
     for (const Entry& e : c.v) fy(e.i, e.j) = s.fy(e.i, e.j);
-    if (p_[k].spec.motion != Motion::free) continue;
+    // In contact the carried force includes the contact force: it stays (the
+    // next step's iterations balance it again).
+    if (p_[k].spec.motion != Motion::free || in_contact(int(k), 0x7fffffff)) continue;
     // F = rho_P phi g on the cover; fit g like a velocity and subtract the rigid part.
     XFaceField gx(g);
     YFaceField gy(g);
@@ -283,6 +387,10 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
   for (std::size_t k = 0; k < p_.size(); ++k) {
     ParticleState& p = p_[k];
     if (p.spec.motion == Motion::free) rigid_fit(s, k, p.u1, p.u2, p.omega);
+  }
+  constrain_contact_velocities();  // the fit of the last iterate, held to the contacts as inside the loop
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    ParticleState& p = p_[k];
     // The rigidity force on the fluid inside the particle: what holds it (eq 3.8: zero when free).
     double h1 = 0, h2 = 0, ht = 0;
     for (const Entry& e : cover_[k].u) {
@@ -306,21 +414,191 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
     for (double x : {p.u1, p.u2, p.omega, p.f1, p.f2})
       if (!std::isfinite(x))
         throw NumericalError("particle " + std::to_string(k + 1) + " at t = " + fmt_g(t) + ": NaN in its velocity or force");
+  }
+  update_contacts(t, dt);  // N from the holds: the ends of contacts
+  // Update: CN positions, from the velocities after any jump at t^n.
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    ParticleState& p = p_[k];
     if (p.spec.moves) {
-      p.c1 += 0.5 * dt * (u1_old_[k] + p.u1);
-      p.c2 += 0.5 * dt * (u2_old_[k] + p.u2);
+      p.c1 += 0.5 * dt * (u1_pos_[k] + p.u1);
+      p.c2 += 0.5 * dt * (u2_pos_[k] + p.u2);
       p.angle += 0.5 * dt * (om_old_[k] + p.omega);
     }
   }
   for (std::size_t k = 0; k < p_.size(); ++k) {
     p_[k].gap = gap_of(k);
-    if (p_[k].gap <= 0)
+    if (!col_.enabled && p_[k].gap <= 0)
       throw NumericalError("particle " + std::to_string(k + 1) + " at t = " + fmt_g(t) +
                            ": touches a wall or another particle (gap " + fmt_g(p_[k].gap) +
-                           "); the collision strategy of §4 is not part of this run");
-    if (p_[k].spec.moves) compute_cover(g, k);
+                           "); the case has no [collision] table (§4)");
   }
+  // New contacts: an approaching gap inside the catch window; one past it is an overshoot.
+  overshoot_ = 0;
+  if (col_.enabled) {
+    const double lo = std::min(window_, col_.h_min);  // never below 0: the bodies do not overlap
+    const std::vector<Approach> approach = approaches();
+    for (const Approach& a : approach) {
+      if (in_contact(a.a, a.b)) continue;
+      if (a.gap < col_.h_min - lo) {  // past the window, approaching or not at the end of the step
+        // Redo the step so that it closes the gap to the middle of the window.
+        const std::size_t n = std::size_t(&a - approach.data());
+        const double before = n < gap0_.size() ? gap0_[n] : a.gap - a.w * dt;
+        const double want = std::max(before - col_.h_min - 0.5 * window_, 0.0);
+        const double got = before - a.gap;
+        const double f = got > 0 ? std::clamp(0.9 * want / got, 0.01, 0.9) : 0.5;
+        overshoot_ = overshoot_ > 0 ? std::min(overshoot_, f) : f;
+      } else if (a.gap <= col_.h_min + window_ && a.w < 0) {
+        Contact c;
+        c.a = a.a;
+        c.b = a.b;
+        c.n1 = a.n[0];
+        c.n2 = a.n[1];
+        c.t_start = t;
+        c.gap_start = a.gap;
+        c.w_pre = a.w;
+        c.w_jump = -col_.e_dc * a.w;  // eq 4.8; a wall: V+ = -e_dc V-
+        contacts_.push_back(c);
+      }
+    }
+    for (const ParticleState& q : p_)
+      if (q.gap < -1e-12 * q.spec.radius && overshoot_ == 0)
+        throw NumericalError("collision at t = " + fmt_g(t) + ": particles overlap (gap " + fmt_g(q.gap) + ")");
+  }
+  for (std::size_t k = 0; k < p_.size(); ++k)
+    if (p_[k].spec.moves) compute_cover(g, k);
   refresh_cell_fraction(g);
+}
+
+bool ParticleSystem::in_contact(int a, int b) const {
+  // b = 0x7fffffff: in contact with anything.
+  for (const Contact& c : contacts_)
+    if (c.active && ((c.a == a && (c.b == b || b == 0x7fffffff)) || (c.b == a && b == 0x7fffffff) ||
+                     (!is_wall(b) && c.a == b && c.b == a)))
+      return true;
+  return false;
+}
+
+void ParticleSystem::update_contacts(double t, double dt) {
+  // N (eq 4.6): the normal component of the sum of the rigidity force. With
+  // one contact on a particle it is n . hold of b (or -n . hold of a at a
+  // wall); with several, the least-squares split of the holds along the normals.
+  std::vector<std::size_t> act;
+  for (std::size_t c = 0; c < contacts_.size(); ++c)
+    if (contacts_[c].active) act.push_back(c);
+  for (ParticleState& q : p_) q.contact_force = 0;
+  if (act.empty()) return;
+  const auto m = long(act.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * long(p_.size()), m);
+  Eigen::VectorXd h(2 * long(p_.size()));
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    h[2 * long(k)] = p_[k].hold1;
+    h[2 * long(k) + 1] = p_[k].hold2;
+  }
+  for (long c = 0; c < m; ++c) {
+    const Contact& k = contacts_[act[std::size_t(c)]];
+    A(2 * k.a, c) -= k.n1;  // N pushes a along -n, b along +n
+    A(2 * k.a + 1, c) -= k.n2;
+    if (!is_wall(k.b)) {
+      A(2 * k.b, c) += k.n1;
+      A(2 * k.b + 1, c) += k.n2;
+    }
+  }
+  const Eigen::VectorXd N = A.colPivHouseholderQr().solve(h);
+  for (long c = 0; c < m; ++c) {
+    Contact& k = contacts_[act[std::size_t(c)]];
+    k.N = N[c];
+    k.N_max = std::max(k.N_max, k.N);
+    k.impulse += k.N * dt;
+    const double ub1 = is_wall(k.b) ? 0.0 : p_[std::size_t(k.b)].u1, ub2 = is_wall(k.b) ? 0.0 : p_[std::size_t(k.b)].u2;
+    const double w = k.n1 * (ub1 - p_[std::size_t(k.a)].u1) + k.n2 * (ub2 - p_[std::size_t(k.a)].u2);
+    p_[std::size_t(k.a)].contact_force += k.N;
+    if (!is_wall(k.b)) p_[std::size_t(k.b)].contact_force += k.N;
+    const bool first = k.jump;
+    if (first) {
+      k.w_post = w;
+      k.jump = false;
+    }
+    // The end: a tensile N, or the bodies separating after a jump (e_dc > 0).
+    if (k.N <= 0 || (first && col_.e_dc > 0)) {
+      k.active = false;
+      k.t_end = t;
+      k.w_end = w;
+    }
+  }
+}
+
+std::vector<ParticleSystem::Approach> ParticleSystem::approaches() const {
+  std::vector<Approach> out;
+  const bool axi = geometry_ == Geometry::axisymmetric;
+  auto acc = [&](const ParticleState& p, int axis) {  // dU/dt of the last step, from its momentum balance
+    if (p.spec.motion != Motion::free || !(p.mass > 0)) return 0.0;
+    const double buoyant = p.mass - rho_f_ * p.volume;
+    return axis == 1 ? (p.f1 + p.hold1) / p.mass + buoyant / p.mass * gravity1_
+                     : (p.f2 + p.hold2) / p.mass + buoyant / p.mass * gravity2_;
+  };
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    const ParticleState& p = p_[k];
+    if (p.spec.motion != Motion::free || !p.spec.moves) continue;
+    const double R = p.spec.radius, a1 = acc(p, 1), a2 = acc(p, 2);
+    auto wall = [&](Side side, double n1, double n2, double gap) {
+      if (bc_[side].kind != BcKind::wall) return;
+      // w = n . (0 - U): the wall's normal velocity is zero.
+      out.push_back({int(k), wall_body(int(side)), Eigen::Vector2d(n1, n2), gap, -(n1 * p.u1 + n2 * p.u2),
+                     -(n1 * a1 + n2 * a2)});
+    };
+    if (!bc_.periodic1()) {
+      wall(Side::west, -1, 0, p.c1 - R - lo1_);
+      wall(Side::east, 1, 0, hi1_ - p.c1 - R);
+    }
+    if (!axi) {  // a sphere on the axis meets the z-walls only
+      wall(Side::south, 0, -1, p.c2 - R - lo2_);
+      wall(Side::north, 0, 1, hi2_ - p.c2 - R);
+    }
+    for (std::size_t q = 0; q < p_.size(); ++q) {
+      const ParticleState& o = p_[q];
+      if (q == k || (o.spec.motion == Motion::free && q < k)) continue;  // each free pair once
+      const double d1 = o.c1 - p.c1, d2 = o.c2 - p.c2, d = std::hypot(d1, d2);
+      const Eigen::Vector2d n(d1 / d, d2 / d);
+      const double b1 = acc(o, 1), b2 = acc(o, 2);
+      out.push_back({int(k), int(q), n, d - R - o.spec.radius, n[0] * (o.u1 - p.u1) + n[1] * (o.u2 - p.u2),
+                     n[0] * (b1 - a1) + n[1] * (b2 - a2)});
+    }
+  }
+  return out;
+}
+
+namespace {
+// The closing distance -w dt - acc dt^2 / 2 over a step dt (w < 0
+// approaching). Only an acceleration towards contact counts: a deceleration
+// measured over the last step (the squeeze of the gap) need not last, and
+// predicting a turn-around would let the step run into the wall.
+double closing(double w, double acc, double dt) { return -w * dt - 0.5 * std::min(acc, 0.0) * dt * dt; }
+}  // namespace
+
+double ParticleSystem::contact_time_step(double dt) const {
+  if (!col_.enabled) return dt;
+  double out = dt;
+  for (const Approach& a : approaches()) {
+    if (in_contact(a.a, a.b)) continue;
+    const double r = a.gap - col_.h_min - 0.5 * window_;  // to the middle of the window
+    if (r <= 0 || closing(a.w, a.acc, dt) <= r) continue;
+    // The first root of closing(tau) = r on (0, dt]: bisection (closing is
+    // convex or concave, and 0 at tau = 0).
+    double lo = 0, hi = dt;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (closing(a.w, a.acc, mid) < r ? lo : hi) = mid;
+    }
+    out = std::min(out, std::max(lo, 1e-12 * dt));
+  }
+  return out;
+}
+
+bool ParticleSystem::contact_near(double dt) const {
+  if (!col_.enabled) return false;
+  for (const Approach& a : approaches())
+    if (!in_contact(a.a, a.b) && closing(a.w, a.acc, 2 * dt) + 2 * window_ >= a.gap - col_.h_min) return true;
+  return false;
 }
 
 double ParticleSystem::gap_of(std::size_t k) const {

@@ -1,6 +1,7 @@
 #include "bouncekit/cfd/run.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,7 +9,9 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "bouncekit/atomic_file.hpp"
 #include "bouncekit/cfd/moving_frame.hpp"
@@ -139,11 +142,13 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   MovingFrame frame(c.frame, g, c.boundary, c.particles, c.u_ref);  // disabled without [frame]  // the particles start rigid at their initial velocity
 
   TimeSeries ts({"t", "dt", "outer", "mass_residual", "continuity", "max_du_dt", "rigidity"});
+  const bool collisions = c.simple.collision.enabled;
   const std::size_t np = c.particles.size();
   {
     std::vector<std::string> pk;
     const std::string a1 = g.name1(), a2 = g.name2();
-    const std::vector<std::string> q = {a1, a2, "u", "v", "omega", "f" + a1, "f" + a2, "torque", "gap"};
+    std::vector<std::string> q = {a1, a2, "u", "v", "omega", "f" + a1, "f" + a2, "torque", "gap"};
+    if (collisions) q.push_back("N");
     for (std::size_t k = 1; k <= np; ++k)
       for (const std::string& n : q) {
         std::string name = "p";  // appended piecewise: GCC 12 warns on a chain of operator+ (PR 105329)
@@ -180,7 +185,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       if (a.size() != np * kParticleFields) throw InputError(ckpt_file.string() + ": particle state of the wrong size");
       std::vector<ParticleState> ps(solver.particles().particles());
       for (std::size_t q = 0; q < np; ++q) unpack(a.data() + q * kParticleFields, ps[q]);
-      solver.restore_particles(ps);
+      solver.restore_particles(ps, collisions ? unpack_contacts(k.array("contacts")) : std::vector<Contact>{});
     }
     if (frame.enabled()) {
       const auto& a = k.array("frame");
@@ -225,7 +230,8 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
                      "residual after the step (both relative to u_ref), max |u^{n+1}-u^n|/dt, rigidity residual "
                      "max phi|u-u_P|/u_ref; per particle k: centre, velocity, omega, hydrodynamic force without "
                      "the hydrostatic buoyancy, torque, gap to the nearest wall or particle (whole body in "
-                     "axisymmetric runs)");
+                     "axisymmetric runs)" + std::string(collisions ? "; N: the normal contact force on the "
+                     "particle (eq 4.6, > 0 pushing it away; contacts.csv lists each contact)" : ""));
   if (frame.enabled())
     comments.push_back(std::string("moving frame (moving_frame.hpp) along ") + (c.frame.axis == 1 ? g.name1() : g.name2()) +
                        " following particle " + std::to_string(c.frame.follow + 1) +
@@ -253,6 +259,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       for (std::size_t q = 0; q < np; ++q) pack(solver.particles().particles()[q], a.data() + q * kParticleFields);
       k.set("particles", a);
     }
+    if (collisions) k.set("contacts", pack_contacts(solver.particles().contacts()));
     if (frame.enabled()) k.set("frame", std::vector<double>{frame.offset(), frame.velocity()});
     k.set("t", s.t);
     k.set("step", std::int64_t(s.step));
@@ -294,6 +301,15 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   auto write_series = [&] {
     const auto t0 = Clock::now();
     ts.write(opt.out / "timeseries.csv", comments);
+    if (collisions) {
+      std::vector<std::string> cc{comments[0], comments[1],
+                                  "one row per contact (paper §4): particle, the body it touches, contact start and "
+                                  "end time, gap when caught, relative normal velocity n.(U_b - U_a) before, "
+                                  "imposed by the jump (-e_dc w_pre), after the first contact step, at the end; "
+                                  "largest normal force N, impulse sum N dt, the normal n from a to b, still active"};
+      write_file_atomic(opt.out / "contacts.csv",
+                        contacts_csv(solver.particles().contacts(), {"west", "east", "south", "north"}, cc));
+    }
     tot.s_io += since(t0);
   };
   auto write_summary = [&](const std::string& status, const std::string& message) {
@@ -346,6 +362,22 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
                        {"motion", to_string(q.spec.motion)}});
     }
     j["particles"] = parts;
+    if (collisions) {
+      const CollisionSettings& col = c.simple.collision;
+      nlohmann::json cj = nlohmann::json::array();
+      for (const Contact& k : solver.particles().contacts()) {
+        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+        cj.push_back({{"particle", k.a + 1},
+                      {"other", is_wall(k.b) ? nlohmann::json(std::string("wall_") +
+                                                              std::array{"west", "east", "south", "north"}[std::size_t(wall_side(k.b))])
+                                             : nlohmann::json(k.b + 1)},
+                      {"t_start", k.t_start}, {"t_end", num(k.t_end)}, {"gap_start", k.gap_start},
+                      {"w_pre", k.w_pre}, {"w_jump", k.w_jump}, {"w_post", k.w_post}, {"w_end", num(k.w_end)},
+                      {"N_max", k.N_max}, {"impulse", k.impulse}, {"active", k.active}});
+      }
+      j["collision"] = {{"h_min", col.h_min}, {"e_dc", col.e_dc}, {"catch_fraction", col.catch_fraction},
+                        {"contacts", cj}};
+    }
     if (frame.enabled())
       j["frame"] = {{"axis", c.frame.axis == 1 ? g.name1() : g.name2()},
                     {"follow", c.frame.follow + 1},
@@ -366,7 +398,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   // Progress: steps for a fixed dt; otherwise per mille of t_end, or for steady
   // runs per mille of the way from the first rate down to tol in log scale
   // (the rate falls about exponentially in t, so the ETA is meaningful).
-  const bool by_steps = !c.steady && c.dt;
+  const bool by_steps = !c.steady && c.dt && !collisions;  // contacts shorten steps: then by time
   const std::size_t total =
       by_steps ? std::size_t(std::min<double>(double(c.max_steps), std::ceil(c.t_end / *c.dt - 1e-9))) : 1000;
   double rate0 = 0;
@@ -378,12 +410,29 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     double dt = c.dt ? *c.dt : cfl_time_step(g, s, c.cfl, c.dt_max);
     if (!c.dt && s.step == 0 && u_bc > 0) dt = std::min(dt, c.cfl * h / u_bc);
     if (!c.steady && s.t + dt > c.t_end + 1e-9 * dt) dt = c.t_end - s.t;
+    dt = solver.particles().contact_time_step(dt);  // a contact is caught within its window (§4)
     StepReport sr;
     const auto t0 = Clock::now();
     try {
-      frame.begin_step(solver, s, dt);  // a Galilean change of frame (no-op without [frame])
-      sr = solver.step(s, dt);
-      frame.end_step(dt);
+      // Near a contact the step is redone, shorter, if a gap went past the
+      // catch window: the state before it is kept.
+      std::optional<std::tuple<FlowState, SimpleSolver::Snapshot, MovingFrame>> before;
+      if (solver.particles().contact_near(dt)) before.emplace(s, solver.snapshot(), frame);
+      for (int attempt = 0;; ++attempt) {
+        frame.begin_step(solver, s, dt);  // a Galilean change of frame (no-op without [frame])
+        sr = solver.step(s, dt);
+        frame.end_step(dt);
+        if (!solver.particles().overshoot()) break;
+        if (!before || attempt == 20)
+          throw NumericalError("step " + std::to_string(s.step) + " at t = " + fmt_g(s.t) +
+                               ": a gap went past h_min and the catch window (collision)" +
+                               (before ? " after 20 shorter steps" : " without a saved state to redo the step"));
+        const double shorter = solver.particles().retry_time_step(dt);
+        s = std::get<0>(*before);
+        solver.restore(std::get<1>(*before));
+        frame = std::get<2>(*before);
+        dt = shorter;
+      }
       if (!std::isfinite(sr.max_du) || !std::isfinite(sr.continuity))
         throw NumericalError("step " + std::to_string(s.step) + " at t = " + fmt_g(s.t) + ": NaN in the velocity");
     } catch (const NumericalError& e) {
@@ -415,6 +464,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     for (const ParticleState& qm : solver.particles().particles()) {
       const ParticleState q = frame.to_lab(qm);
       row.insert(row.end(), {q.c1, q.c2, q.u1, q.u2, q.omega, q.f1, q.f2, q.torque, q.gap});
+      if (collisions) row.push_back(q.contact_force);
     }
     if (frame.enabled()) row.insert(row.end(), {frame.offset(), frame.velocity()});
     if (s.step % c.every_timeseries == 0) ts.add_row(row);

@@ -29,6 +29,7 @@ void SimpleSettings::validate() const {
     throw InputError("simple: sweep_reduction must be in (0, 1)");
   if (!(momentum.theta >= 0.5 && momentum.theta <= 1)) throw InputError("simple: theta must be in [0.5, 1]");
   rigidity.validate();
+  collision.validate();
 }
 
 SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings set, double u_ref,
@@ -40,7 +41,8 @@ SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings 
   if (mat_.rho_u.ni() != grid_.nx() + 1 || mat_.rho_v.nj() != grid_.ny() + 1)
     throw InputError("simple: the material fields do not match the grid");
   if (!particles.empty()) {
-    particles_ = ParticleSystem(grid_, bc_, mat_.rho_f, std::move(particles), set_.rigidity);
+    particles_ = ParticleSystem(grid_, bc_, mat_.rho_f, std::move(particles), set_.rigidity, set_.collision,
+                                mat_.gravity1, mat_.gravity2);
     mat_.rho_ref = mat_.rho_f;
     particles_.fill_density(grid_, mat_);
   }
@@ -91,9 +93,18 @@ double correction_scale(const Grid& g, const Material& mat, const MomentumResult
 }
 }  // namespace
 
-void SimpleSolver::restore_particles(const std::vector<ParticleState>& states) {
-  particles_.restore(grid_, states);
+void SimpleSolver::restore_particles(const std::vector<ParticleState>& states, std::vector<Contact> contacts) {
+  particles_.restore(grid_, states, std::move(contacts));
   particles_.fill_density(grid_, mat_);
+}
+
+SimpleSolver::Snapshot SimpleSolver::snapshot() const { return {particles_, mat_, bc_, bc_old_}; }
+
+void SimpleSolver::restore(const Snapshot& k) {
+  particles_ = k.particles;
+  mat_ = k.mat;
+  bc_ = k.bc;
+  bc_old_ = k.bc_old;
 }
 
 StepReport SimpleSolver::step(FlowState& s, double dt) {

@@ -44,11 +44,22 @@
 // without the hydrostatic buoyancy (drag, lift, added mass, history):
 //   F_h = M dU/dt - (M - rho_f V) g - sum F dV,
 // from the integrated momentum equation over the particle (the last term is
-// zero for a free particle).
+// zero for a free particle out of contact, and the contact force in contact).
+//
+// Collisions (paper §4, collision.hpp): with [collision] enabled, a free
+// particle whose gap to a wall or another particle reaches h_min while they
+// approach is in contact from the next step on. Inside the SIMPLE loop the
+// rigidity iteration then reads
+//   rigidity (eq 3.7) -> collision (eqs 4.1-4.5 or 4.9-4.14) -> force (eqs 3.3-3.5),
+// and the time step is cut so that the gap lands within the catch window of
+// h_min (contact_time_step); a step that overshoots is reported (overshoot())
+// and redone by the caller with a shorter step (retry_time_step).
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
 #include "bouncekit/cfd/boundary.hpp"
+#include "bouncekit/cfd/collision.hpp"
 #include "bouncekit/cfd/grid.hpp"
 #include "bouncekit/cfd/momentum.hpp"
 #include "bouncekit/cfd/state.hpp"
@@ -76,6 +87,7 @@ struct ParticleState {
   double hold1 = 0, hold2 = 0, hold_torque = 0;  // sum F dV, sum r x F dV (the holding force)
   double mass = 0, volume = 0, inertia = 0;       // of the discrete particle (per radian in axisymmetric runs)
   double gap = 0;                    // to the nearest wall or particle surface
+  double contact_force = 0;          // sum of N over its active contacts (> 0: pushed away), eq 4.6
 };
 
 struct RigiditySettings {
@@ -111,13 +123,28 @@ struct RigiditySettings {
 class ParticleSystem {
  public:
   ParticleSystem() = default;
-  ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, std::vector<ParticleSpec> specs, RigiditySettings set);
+  // gravity: only for the contacts' prediction of the approach (contact_time_step).
+  ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, std::vector<ParticleSpec> specs, RigiditySettings set,
+                 CollisionSettings collision = {}, double gravity1 = 0, double gravity2 = 0);
 
   bool empty() const { return p_.empty(); }
   std::size_t size() const { return p_.size(); }
   const std::vector<ParticleState>& particles() const { return p_; }
   // Replaces the dynamic state (from a checkpoint); recomputes phi.
-  void restore(const Grid& g, const std::vector<ParticleState>& states);
+  void restore(const Grid& g, const std::vector<ParticleState>& states, std::vector<Contact> contacts = {});
+
+  // Collisions (§4). Every contact of the run so far, the active ones flagged.
+  const CollisionSettings& collision() const { return col_; }
+  const std::vector<Contact>& contacts() const { return contacts_; }
+  // The longest step <= dt after which no approaching gap passes h_min plus
+  // half the catch window (predicted from the velocities and accelerations).
+  double contact_time_step(double dt) const;
+  // Whether a gap could reach the catch window within 2 dt (the caller keeps a snapshot to redo the step).
+  bool contact_near(double dt) const;
+  // After end_step: a gap went below the window (the step must be redone).
+  bool overshoot() const { return overshoot_ > 0; }
+  // The step to retry with after an overshoot of a step of length dt.
+  double retry_time_step(double dt) const { return overshoot_ * dt; }
 
   // The density fields of eq 2.17 through phi.
   void fill_density(const Grid& g, Material& m) const;
@@ -128,12 +155,14 @@ class ParticleSystem {
   // A Galilean change of frame: adds du to every particle's velocity along
   // axis 1 or 2 (and to the remembered U^n, so that M dU/dt is unchanged).
   void shift_velocity(int axis, double du);
-  // One rigidity iteration (eqs 3.3-3.7) on s.fx, s.fy; returns the rigidity
-  // residual max phi |u - u_P| / u_ref before the update.
+  // One rigidity iteration on s.fx, s.fy: the particles' velocities (eq 3.7),
+  // the contacts' constraint on them (eqs 4.1-4.14), the force (eqs 3.3-3.5).
+  // Returns the rigidity residual max phi |u - u_P| / u_ref before the update.
   double rigidify(const Grid& g, const MomentumResult& mr, const Material& m, double u_ref, FlowState& s);
   // End of a converged time step: the diagnostics, the new positions (CN:
-  // the mean of U^n and U^{n+1}), phi at the new positions. NumericalError
-  // if a particle leaves the domain.
+  // the mean of U^n and U^{n+1}), phi at the new positions; the contacts'
+  // normal force, their end (N <= 0, or after the jump), new contacts.
+  // NumericalError if a particle touches a body without [collision].
   void end_step(const Grid& g, const Material& m, const FlowState& s, double dt, double t);
 
   // After the particles moved: the rigidity force carried to the next step as
@@ -157,6 +186,25 @@ class ParticleSystem {
     std::vector<Entry> all_u, all_v;  // every face with phi > 0 (the density)
   };
   void compute_cover(const Grid& g, std::size_t k);
+  // Eq 3.7's moments of the face values fu(e), fv(e) over particle k's cover:
+  // the 3x3 normal matrix A and right-hand side b (weights phi dV, or rho dV).
+  template <class FU, class FV>
+  void moments(std::size_t k, FU&& fu, FV&& fv, const Material* by_density, Eigen::Matrix3d& A,
+               Eigen::Vector3d& b) const;
+  // §4: the rows of the active contacts (target: the jump's w or 0).
+  std::vector<ContactRow> contact_rows(bool velocities) const;
+  void constrain_contact_velocities();
+  double update_rigidity_force(const Grid& g, const MomentumResult& mr, const Material& m, double u_ref, FlowState& s);
+  // Contact bookkeeping at the end of a step (time t, step dt).
+  void update_contacts(double t, double dt);
+  // A possible contact of particle a: with a wall side (b < 0) or particle b.
+  struct Approach {
+    int a, b;
+    Eigen::Vector2d n;   // unit normal from a to b
+    double gap, w, acc;  // gap, relative normal velocity n.(U_b - U_a), its rate
+  };
+  std::vector<Approach> approaches() const;
+  bool in_contact(int a, int b) const;
   void refresh_cell_fraction(const Grid& g);
   // Eq 3.7's fit of the face values a(i, j) (x-faces), b(i, j) (y-faces), divided by `scale` face-wise if given.
   // Weights phi dV (eq 3.7), or rho dV of the whole face (by_density: the zero-sum projection of an increment).
@@ -170,14 +218,19 @@ class ParticleSystem {
   Geometry geometry_ = Geometry::planar;
   Boundary bc_;
   double lo1_ = 0, hi1_ = 0, lo2_ = 0, hi2_ = 0;
-  double rho_f_ = 1;
+  double rho_f_ = 1, gravity1_ = 0, gravity2_ = 0;
   RigiditySettings set_;
   std::vector<ParticleState> p_;
   std::vector<Cover> cover_;
-  std::vector<double> u1_old_, u2_old_, om_old_;
+  std::vector<double> u1_old_, u2_old_, om_old_;  // U^n: the momentum balance (F_h)
+  std::vector<double> u1_pos_, u2_pos_;           // U^n after a contact's jump: the position update
+  CollisionSettings col_;
+  double window_ = 0;                             // the catch window (collision.hpp)
+  std::vector<Contact> contacts_;
+  std::vector<double> gap0_;  // approaches()' gaps at the start of the step
+  double overshoot_ = 0;  // > 0 after a step that went past the window: the factor for dt
+  std::vector<std::vector<double>> qu_, qv_;      // scratch: each particle's increments on its cover
   CellField phi_cell_;
-  XFaceField gu_;  // scratch: the increment's velocity part on the covered faces
-  YFaceField gv_;
 };
 
 }  // namespace bouncekit::cfd

@@ -4,7 +4,8 @@
 //   repeat: momentum predictor (u*, v*) -> outflow velocities from u*, v*
 //           -> pressure correction (p', u, v, p)
 //           -> rigidity force F (eqs 3.3-3.7, particles.hpp)
-//           [-> collision (§4), next issue]
+//              with collision (§4, collision.hpp) between the particle
+//              velocities and the force when particles are in contact
 //   until the predictor's mass residual, the change of velocity between
 //   outer iterations and the rigidity residual are all below their tolerances;
 //   then the particles move (update) and the density follows them.
@@ -37,6 +38,7 @@ struct SimpleSettings {
   // only the rough ones. Default false: the cavity cases were tuned with SIMPLE.
   bool simplec = false;
   RigiditySettings rigidity;  // the DLM force iteration (runs with particles)
+  CollisionSettings collision;  // §4 (collision.hpp): off unless the case has [collision]
   void validate() const;      // InputError on out-of-range values
 };
 
@@ -63,7 +65,17 @@ class SimpleSolver {
   const Material& material() const { return mat_; }
   const ParticleSystem& particles() const { return particles_; }
   // From a checkpoint: the particles' state, then the density that follows from it.
-  void restore_particles(const std::vector<ParticleState>& states);
+  void restore_particles(const std::vector<ParticleState>& states, std::vector<Contact> contacts = {});
+  // The solver's dynamic state between steps (particles, density, boundary):
+  // with a copy of the FlowState, enough to redo a step (a contact's
+  // overshoot, particles.hpp).
+  struct Snapshot {
+    ParticleSystem particles;
+    Material mat;
+    Boundary bc, bc_old;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& k);
   // Advances s by dt. NumericalError (naming the step and time) on NaN or divergence.
   StepReport step(FlowState& s, double dt);
   // New boundary velocities from the next step on (a moving domain: sliding

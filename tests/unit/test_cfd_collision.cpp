@@ -1,0 +1,265 @@
+// The collision strategy of paper §4 (cfd/include/bouncekit/cfd/collision.hpp).
+//
+// 1. One pair: the constraint solve gives eqs 4.9-4.10 (to round-off) and
+//    conserves the pair's normal momentum (eq 4.7); the tangential velocity
+//    and omega are untouched (eqs 4.11-4.14).
+// 2. A wall: V+ = -e_dc V- along the normal, the tangential part unchanged.
+// 3. A chain wall - a - b with e_dc = 0: both stop along the normal and b's
+//    impulse passes through a to the wall (the two rows couple).
+// 4. Checkpoint form: pack then unpack gives every field back.
+// 5. The steel sphere of verify/cases/sphere-wall-bounce.toml falling onto
+//    the wall (axisymmetric, d/h = 16) with h_min = 0.03 cm, 1.6 cells: the
+//    contact is caught within the window of h_min, the gap never goes below
+//    it, the jump is -e_dc times the approach velocity and the sphere leaves
+//    the wall; with e_dc = 0 it stays at h_min and N settles to the buoyant
+//    weight. (A roughness below the cell size is the open part of §4 here:
+//    the squeeze of the last cell stalls the SIMPLE iteration.)
+// 6. The same run checkpointed after the contact started and resumed: the
+//    contact records and the trajectory are bit-identical.
+#define BOOST_TEST_MODULE cfd_collision
+#include <boost/test/unit_test.hpp>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <unistd.h>
+
+#include "bouncekit/cfd/case.hpp"
+#include "bouncekit/cfd/collision.hpp"
+#include "bouncekit/cfd/run.hpp"
+#include "bouncekit/error.hpp"
+#include "test_support.hpp"
+
+using namespace bouncekit;
+using namespace bouncekit::cfd;
+namespace fs = std::filesystem;
+
+namespace {
+Eigen::Matrix3d inv_mass(double M) {
+  Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
+  k(0, 0) = k(1, 1) = 1 / M;
+  return k;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(pair_jump_is_eqs_4_9_and_4_10) {
+  const double M1 = 1.3, M2 = 3.1, e = 0.6;
+  const Eigen::Vector2d n = Eigen::Vector2d(0.6, 0.8);  // from 1 to 2
+  const Eigen::Vector2d t(-n[1], n[0]);
+  const double un1 = 2.0, un2 = -0.5, ut1 = 0.3, ut2 = -0.7, w1 = 5.0, w2 = -2.0;
+  std::vector<Eigen::Vector3d> x{{un1 * n[0] + ut1 * t[0], un1 * n[1] + ut1 * t[1], w1},
+                                 {un2 * n[0] + ut2 * t[0], un2 * n[1] + ut2 * t[1], w2}};
+  const double w_pre = un2 - un1;  // -2.5: approaching
+  const std::vector<ContactRow> rows{{0, 1, n, -e * w_pre}};
+  const auto J = solve_contacts(x, {inv_mass(M1), inv_mass(M2)}, rows);
+  const double P = M1 * un1 + M2 * un2, Mt = M1 + M2;
+  const double v1 = e * w_pre * M2 / Mt + P / Mt, v2 = -e * w_pre * M1 / Mt + P / Mt;  // eqs 4.9, 4.10
+  auto nn = [&](const Eigen::Vector3d& v) { return v[0] * n[0] + v[1] * n[1]; };
+  auto tt = [&](const Eigen::Vector3d& v) { return v[0] * t[0] + v[1] * t[1]; };
+  // Round-off: a 1x1 solve and a few products of O(1) numbers.
+  BOOST_TEST(std::abs(nn(x[0]) - v1) < 1e-14);
+  BOOST_TEST(std::abs(nn(x[1]) - v2) < 1e-14);
+  BOOST_TEST(std::abs(M1 * nn(x[0]) + M2 * nn(x[1]) - P) < 1e-13);  // eq 4.7
+  BOOST_TEST(std::abs(tt(x[0]) - ut1) < 1e-14);
+  BOOST_TEST(std::abs(tt(x[1]) - ut2) < 1e-14);
+  BOOST_TEST(x[0][2] == w1);
+  BOOST_TEST(x[1][2] == w2);
+  BOOST_TEST(J.size() == 1u);
+  BOOST_TEST(J[0] > 0);  // pushing apart
+}
+
+BOOST_AUTO_TEST_CASE(wall_jump_is_minus_e_times_v) {
+  const double e = 0.97;
+  std::vector<Eigen::Vector3d> x{{0.25, -3.0, 1.0}};  // approaching the south wall at 3
+  const Eigen::Vector2d n(0, -1);                      // from the particle to the wall
+  const double w_pre = n.dot(Eigen::Vector2d(0, 0) - Eigen::Vector2d(x[0][0], x[0][1]));
+  solve_contacts(x, {inv_mass(2.0)}, {{0, wall_body(2), n, -e * w_pre}});
+  BOOST_TEST(std::abs(x[0][1] - 0.97 * 3.0) < 1e-14);
+  BOOST_TEST(x[0][0] == 0.25);
+  BOOST_TEST(x[0][2] == 1.0);
+}
+
+BOOST_AUTO_TEST_CASE(chain_wall_a_b_stops_both) {
+  // a rests on the south wall, b falls on a along the same line.
+  std::vector<Eigen::Vector3d> x{{0, -1.0, 0}, {0, -4.0, 0}};
+  const Eigen::Vector2d down(0, -1);
+  const std::vector<ContactRow> rows{{0, wall_body(2), down, 0.0}, {1, 0, down, 0.0}};
+  const auto J = solve_contacts(x, {inv_mass(1.0), inv_mass(2.0)}, rows);
+  BOOST_TEST(std::abs(x[0][1]) < 1e-14);
+  BOOST_TEST(std::abs(x[1][1]) < 1e-14);
+  // b's momentum 8 goes to a (J_ab = 8), and a's 1 + 8 to the wall.
+  BOOST_TEST(std::abs(J[1] - 8.0) < 1e-13);
+  BOOST_TEST(std::abs(J[0] - 9.0) < 1e-13);
+}
+
+BOOST_AUTO_TEST_CASE(dependent_rows_are_an_error) {
+  std::vector<Eigen::Vector3d> x{{0, -1.0, 0}};
+  const Eigen::Vector2d down(0, -1);
+  BOOST_CHECK_THROW(solve_contacts(x, {inv_mass(1.0)}, {{0, wall_body(2), down, 0.0}, {0, wall_body(2), down, 0.0}}),
+                    NumericalError);
+}
+
+BOOST_AUTO_TEST_CASE(contacts_round_trip_through_a_checkpoint) {
+  Contact c;
+  c.a = 1;
+  c.b = wall_body(3);
+  c.n1 = 0.6;
+  c.n2 = -0.8;
+  c.t_start = 0.125;
+  c.gap_start = 2.5e-5;
+  c.w_pre = -3;
+  c.w_jump = 2.91;
+  c.w_post = 2.5;
+  c.N = 7;
+  c.N_max = 9;
+  c.impulse = 0.01;
+  c.jump = false;
+  const auto back = unpack_contacts(pack_contacts({c, Contact{}}));
+  BOOST_TEST(back.size() == 2u);
+  BOOST_TEST(back[0].b == c.b);
+  BOOST_TEST(back[0].n2 == c.n2);
+  BOOST_TEST(back[0].w_jump == c.w_jump);
+  BOOST_TEST(back[0].impulse == c.impulse);
+  BOOST_TEST(std::isnan(back[0].t_end));
+  BOOST_TEST(back[0].active);
+  BOOST_TEST(!back[0].jump);
+  BOOST_TEST(back[1].jump);
+}
+
+namespace {
+
+// The case file with h_min = 0.03, e_dc and t_end replaced (and a checkpoint interval).
+fs::path bounce_case(const fs::path& dir, const std::string& name, double e_dc, double t_end, int checkpoint = 0,
+                     long max_steps = 100000) {
+  std::string text = test::read_text(fs::path(BOUNCEKIT_TEST_DATA_DIR) / ".." / "verify" / "cases" / "sphere-wall-bounce.toml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto k = text.find(from);
+    BOOST_REQUIRE(k != std::string::npos);
+    text.replace(k, from.size(), to);
+  };
+  replace("\nh_min = 3.02e-5", "\nh_min = 0.03");
+  replace("\ne_dc = 0.97", "\ne_dc = " + std::to_string(e_dc));
+  replace("\nt_end = 0.09", "\nt_end = " + std::to_string(t_end) + "\nmax_steps = " + std::to_string(max_steps));
+  replace("timeseries = 1", "timeseries = 1\ncheckpoint = " + std::to_string(checkpoint));
+  const fs::path f = dir / (name + ".toml");
+  test::write_text(f, text);
+  return f;
+}
+
+struct Series {
+  std::vector<double> t, z, u, gap, N, fz;
+};
+Series read_series(const fs::path& dir) {
+  const test::Csv c = test::read_csv(dir / "timeseries.csv");
+  auto col = [&](const std::string& n) {
+    const auto it = std::find(c.header.begin(), c.header.end(), n);
+    BOOST_REQUIRE(it != c.header.end());
+    return std::size_t(it - c.header.begin());
+  };
+  Series s;
+  for (const auto& r : c.rows) {
+    s.t.push_back(std::stod(r[col("t")]));
+    s.z.push_back(std::stod(r[col("p1_z")]));
+    s.u.push_back(std::stod(r[col("p1_u")]));
+    s.gap.push_back(std::stod(r[col("p1_gap")]));
+    s.N.push_back(std::stod(r[col("p1_N")]));
+    s.fz.push_back(std::stod(r[col("p1_fz")]));
+  }
+  return s;
+}
+
+std::vector<Contact> read_contacts(const fs::path& dir) {
+  const test::Csv c = test::read_csv(dir / "contacts.csv");
+  std::vector<Contact> out;
+  for (const auto& r : c.rows) {
+    Contact k;
+    k.t_start = std::stod(r[2]);
+    k.t_end = std::stod(r[3]);
+    k.gap_start = std::stod(r[4]);
+    k.w_pre = std::stod(r[5]);
+    k.w_jump = std::stod(r[6]);
+    k.N_max = std::stod(r[9]);
+    k.active = r[13] == "1";
+    BOOST_TEST(r[1] == "wall_west");
+    out.push_back(k);
+  }
+  return out;
+}
+
+constexpr double kHmin = 0.03, kWindow = 0.01 * kHmin;
+const double kBuoyantWeight = (7.8 - 0.935) * 4.0 / 3.0 * std::numbers::pi * 0.15 * 0.15 * 0.15 * 981.0;
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(sphere_bounces_off_the_wall_with_e_dc) {
+  test::TempDir dir;
+  RunOptions o;
+  o.out = dir / "run";
+  o.quiet = true;
+  run_case(load_case(bounce_case(dir.path(), "bounce", 0.97, 0.05)), o);
+  const auto cs = read_contacts(o.out);
+  BOOST_REQUIRE(cs.size() == 1u);
+  const Contact& c = cs[0];
+  // Caught in the window (the issue: within 1% of h_min), approaching at the
+  // speed of the fall (~26 cm/s on this grid).
+  BOOST_TEST(std::abs(c.gap_start - kHmin) <= kWindow);
+  BOOST_TEST(c.w_pre < -20.0);
+  // Eq 4.8 for a wall: the jump is -e_dc w- (round-off of one product).
+  BOOST_TEST(std::abs(c.w_jump + 0.97 * c.w_pre) <= 1e-12 * std::abs(c.w_pre));
+  BOOST_TEST(!c.active);  // ended after the jump (e_dc > 0)
+  const Series s = read_series(o.out);
+  // The gap never goes below h_min by more than the window, and the sphere leaves.
+  BOOST_TEST(*std::min_element(s.gap.begin(), s.gap.end()) >= kHmin - kWindow);
+  BOOST_TEST(s.gap.back() > 5 * kHmin);
+  BOOST_TEST(s.u.back() > 0.5 * 0.97 * std::abs(c.w_pre));  // still moving up 9 ms later
+}
+
+BOOST_AUTO_TEST_CASE(plastic_contact_holds_the_sphere_on_the_wall) {
+  test::TempDir dir;
+  RunOptions o;
+  o.out = dir / "run";
+  o.quiet = true;
+  run_case(load_case(bounce_case(dir.path(), "rest", 0.0, 0.09)), o);
+  const auto cs = read_contacts(o.out);
+  BOOST_REQUIRE(cs.size() == 1u);
+  BOOST_TEST(cs[0].active);
+  const Series s = read_series(o.out);
+  std::size_t k0 = 0;
+  while (s.t[k0] < cs[0].t_start + 1e-12) ++k0;
+  // The wall's normal velocity is zero, so the position does not change at all.
+  for (std::size_t k = k0; k < s.t.size(); ++k) BOOST_TEST(s.z[k] == s.z[k0]);
+  // N tends to the buoyant weight as the fluid comes to rest: measured 1.016
+  // of it 43 ms after the stop and falling (the wake's drag on the sphere, -1.5 dyn).
+  std::size_t k = s.t.size() - 1;
+  while (s.t[k] > 0.085) --k;
+  BOOST_TEST(s.N[k] / kBuoyantWeight >= 1.0);
+  BOOST_TEST(s.N[k] / kBuoyantWeight <= 1.03);
+}
+
+BOOST_AUTO_TEST_CASE(resume_after_contact_is_bit_identical) {
+  test::TempDir dir;
+  RunOptions o;
+  o.quiet = true;
+  o.out = dir / "full";
+  run_case(load_case(bounce_case(dir.path(), "full", 0.0, 0.046)), o);
+  // Stopped after 210 steps (the contact started at step 205, t = 0.0408),
+  // checkpointed, resumed to t = 0.046. (max_steps, not t_end: the contact
+  // shortened a step, so a t_end there would cut the last step short.)
+  o.out = dir / "part";
+  run_case(load_case(bounce_case(dir.path(), "part", 0.0, 0.046, 5, 210)), o);
+  o.resume = true;
+  run_case(load_case(bounce_case(dir.path(), "part", 0.0, 0.046, 5)), o);
+  const Series a = read_series(dir / "full"), b = read_series(dir / "part");
+  BOOST_REQUIRE(a.t.size() == b.t.size());
+  for (std::size_t k = 0; k < a.t.size(); ++k) {
+    BOOST_TEST(a.t[k] == b.t[k]);
+    BOOST_TEST(a.u[k] == b.u[k]);
+    BOOST_TEST(a.N[k] == b.N[k]);
+  }
+  const auto ca = read_contacts(dir / "full"), cb = read_contacts(dir / "part");
+  BOOST_REQUIRE(ca.size() == 1u);
+  BOOST_REQUIRE(cb.size() == 1u);
+  BOOST_TEST(ca[0].N_max == cb[0].N_max);
+  BOOST_TEST(ca[0].t_start == cb[0].t_start);
+}
