@@ -94,6 +94,17 @@ void ParticleSystem::compute_cover(const Grid& g, std::size_t k) {
   c.all_v.clear();
   const int nx = g.nx(), ny = g.ny();
   const bool per = bc_.periodic1();
+  // With collisions, a wall's first layer of cells stays fluid along the
+  // wall: the faces there that carry the velocity tangential to the wall are
+  // not forced. A particle closer than a cell to the wall would otherwise
+  // close that layer (rigid faces on top and at the sides, the wall below):
+  // the film under it could not drain, and the SIMPLE/DLM iteration stalls
+  // (measured: mass residual 0.1 -> 10-500 U_ref over the last cell, 20-200
+  // outer iterations, rigid and blended rim alike). Drained through the
+  // layer, the squeeze is the film of one cell, a bounded force.
+  auto wall = [&](Side side) { return col_.enabled && bc_[side].kind == BcKind::wall; };
+  const bool drain_w = !per && wall(Side::west), drain_e = !per && wall(Side::east);
+  const bool drain_s = wall(Side::south), drain_n = wall(Side::north);
   // Interior faces only: the boundary faces are not momentum unknowns.
   const XFaceField fu = xface_fractions(g, geo);
   for (int j = 0; j < ny; ++j)
@@ -102,7 +113,8 @@ void ParticleSystem::compute_cover(const Grid& g, std::size_t k) {
         const Entry e{i, j, fu(i, j) * control_volume(g, Location::xface, i, j), fu(i, j), g.x().face[i] - s.c1,
                       g.y().centre[j] - s.c2};
         c.all_u.push_back(e);
-        if (e.phi >= set_.min_fraction) c.u.push_back(e);
+        const bool layer = (drain_s && j == 0) || (drain_n && j == ny - 1);
+        if (e.phi >= set_.min_fraction && !layer) c.u.push_back(e);
       }
   const YFaceField fv = yface_fractions(g, geo);
   for (int j = 1; j < ny; ++j)
@@ -111,7 +123,8 @@ void ParticleSystem::compute_cover(const Grid& g, std::size_t k) {
         const Entry e{i, j, fv(i, j) * control_volume(g, Location::yface, i, j), fv(i, j), g.x().centre[i] - s.c1,
                       g.y().face[j] - s.c2};
         c.all_v.push_back(e);
-        if (e.phi >= set_.min_fraction) c.v.push_back(e);
+        const bool layer = (drain_w && i == 0) || (drain_e && i == nx - 1);
+        if (e.phi >= set_.min_fraction && !layer) c.v.push_back(e);
       }
 }
 

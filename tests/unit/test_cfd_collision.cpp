@@ -8,12 +8,11 @@
 //    impulse passes through a to the wall (the two rows couple).
 // 4. Checkpoint form: pack then unpack gives every field back.
 // 5. The steel sphere of verify/cases/sphere-wall-bounce.toml falling onto
-//    the wall (axisymmetric, d/h = 16) with h_min = 0.03 cm, 1.6 cells: the
-//    contact is caught within the window of h_min, the gap never goes below
-//    it, the jump is -e_dc times the approach velocity and the sphere leaves
-//    the wall; with e_dc = 0 it stays at h_min and N settles to the buoyant
-//    weight. (A roughness below the cell size is the open part of §4 here:
-//    the squeeze of the last cell stalls the SIMPLE iteration.)
+//    the wall (axisymmetric, d/h = 16, h_min = 0.302 um, 1/600 of a cell):
+//    the contact is caught within the window of h_min, the gap never goes
+//    below it, the jump is -e_dc times the approach velocity and the sphere
+//    leaves the wall; with e_dc = 0 it stays at h_min and N settles to the
+//    buoyant weight.
 // 6. The same run checkpointed after the contact started and resumed: the
 //    contact records and the trajectory are bit-identical.
 #define BOOST_TEST_MODULE cfd_collision
@@ -129,7 +128,7 @@ BOOST_AUTO_TEST_CASE(contacts_round_trip_through_a_checkpoint) {
 
 namespace {
 
-// The case file with h_min = 0.03, e_dc and t_end replaced (and a checkpoint interval).
+// The case file with e_dc and t_end replaced (and a checkpoint interval, a step limit).
 fs::path bounce_case(const fs::path& dir, const std::string& name, double e_dc, double t_end, int checkpoint = 0,
                      long max_steps = 100000) {
   std::string text = test::read_text(fs::path(BOUNCEKIT_TEST_DATA_DIR) / ".." / "verify" / "cases" / "sphere-wall-bounce.toml");
@@ -138,7 +137,6 @@ fs::path bounce_case(const fs::path& dir, const std::string& name, double e_dc, 
     BOOST_REQUIRE(k != std::string::npos);
     text.replace(k, from.size(), to);
   };
-  replace("\nh_min = 3.02e-5", "\nh_min = 0.03");
   replace("\ne_dc = 0.97", "\ne_dc = " + std::to_string(e_dc));
   replace("\nt_end = 0.09", "\nt_end = " + std::to_string(t_end) + "\nmax_steps = " + std::to_string(max_steps));
   replace("timeseries = 1", "timeseries = 1\ncheckpoint = " + std::to_string(checkpoint));
@@ -187,7 +185,7 @@ std::vector<Contact> read_contacts(const fs::path& dir) {
   return out;
 }
 
-constexpr double kHmin = 0.03, kWindow = 0.01 * kHmin;
+constexpr double kHmin = 3.02e-5, kWindow = 0.01 * kHmin;  // the case file's; the window of CollisionSettings
 const double kBuoyantWeight = (7.8 - 0.935) * 4.0 / 3.0 * std::numbers::pi * 0.15 * 0.15 * 0.15 * 981.0;
 
 }  // namespace
@@ -222,15 +220,21 @@ BOOST_AUTO_TEST_CASE(plastic_contact_holds_the_sphere_on_the_wall) {
   o.quiet = true;
   run_case(load_case(bounce_case(dir.path(), "rest", 0.0, 0.09)), o);
   const auto cs = read_contacts(o.out);
-  BOOST_REQUIRE(cs.size() == 1u);
-  BOOST_TEST(cs[0].active);
+  // The stop (N = 1.6e4 dyn for one step), then the fluid's rebound pulls for
+  // one step (N < 0: the contact ends) and the sphere settles back (measured:
+  // two contacts, the second from 0.4 ms after the first on).
+  BOOST_REQUIRE(!cs.empty());
+  BOOST_TEST(cs.size() <= 3u);
+  BOOST_TEST(cs.back().active);
+  for (const Contact& c : cs) BOOST_TEST(std::abs(c.gap_start - kHmin) <= kWindow);
   const Series s = read_series(o.out);
   std::size_t k0 = 0;
-  while (s.t[k0] < cs[0].t_start + 1e-12) ++k0;
+  while (s.t[k0] < cs.back().t_start + 1e-12) ++k0;
   // The wall's normal velocity is zero, so the position does not change at all.
   for (std::size_t k = k0; k < s.t.size(); ++k) BOOST_TEST(s.z[k] == s.z[k0]);
-  // N tends to the buoyant weight as the fluid comes to rest: measured 1.016
-  // of it 43 ms after the stop and falling (the wake's drag on the sphere, -1.5 dyn).
+  BOOST_TEST(*std::min_element(s.gap.begin(), s.gap.end()) >= kHmin - kWindow);
+  // N tends to the buoyant weight as the fluid comes to rest: measured 1.013
+  // of it 42 ms after the stop and falling (the wake's drag on the sphere, 1.3 dyn).
   std::size_t k = s.t.size() - 1;
   while (s.t[k] > 0.085) --k;
   BOOST_TEST(s.N[k] / kBuoyantWeight >= 1.0);
@@ -243,11 +247,11 @@ BOOST_AUTO_TEST_CASE(resume_after_contact_is_bit_identical) {
   o.quiet = true;
   o.out = dir / "full";
   run_case(load_case(bounce_case(dir.path(), "full", 0.0, 0.046)), o);
-  // Stopped after 210 steps (the contact started at step 205, t = 0.0408),
+  // Stopped after 212 steps (the contact started at step 211, t = 0.04191),
   // checkpointed, resumed to t = 0.046. (max_steps, not t_end: the contact
   // shortened a step, so a t_end there would cut the last step short.)
   o.out = dir / "part";
-  run_case(load_case(bounce_case(dir.path(), "part", 0.0, 0.046, 5, 210)), o);
+  run_case(load_case(bounce_case(dir.path(), "part", 0.0, 0.046, 5, 212)), o);
   o.resume = true;
   run_case(load_case(bounce_case(dir.path(), "part", 0.0, 0.046, 5)), o);
   const Series a = read_series(dir / "full"), b = read_series(dir / "part");
@@ -258,8 +262,10 @@ BOOST_AUTO_TEST_CASE(resume_after_contact_is_bit_identical) {
     BOOST_TEST(a.N[k] == b.N[k]);
   }
   const auto ca = read_contacts(dir / "full"), cb = read_contacts(dir / "part");
-  BOOST_REQUIRE(ca.size() == 1u);
-  BOOST_REQUIRE(cb.size() == 1u);
-  BOOST_TEST(ca[0].N_max == cb[0].N_max);
-  BOOST_TEST(ca[0].t_start == cb[0].t_start);
+  BOOST_REQUIRE(!ca.empty());
+  BOOST_REQUIRE(ca.size() == cb.size());
+  for (std::size_t k = 0; k < ca.size(); ++k) {
+    BOOST_TEST(ca[k].N_max == cb[k].N_max);
+    BOOST_TEST(ca[k].t_start == cb[k].t_start);
+  }
 }
