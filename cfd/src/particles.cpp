@@ -609,8 +609,15 @@ double ParticleSystem::contact_time_step(double dt) const {
 
 bool ParticleSystem::contact_near(double dt) const {
   if (!col_.enabled) return false;
-  for (const Approach& a : approaches())
-    if (!in_contact(a.a, a.b) && closing(a.w, a.acc, 2 * dt) + 2 * window_ >= a.gap - col_.h_min) return true;
+  // Bounded by the speeds, not by w: a pair whose contact just ended has w = 0
+  // and an unknown relative acceleration (measured: DKT, released at N < 0
+  // and approaching at 0.15 cm/s one step later).
+  for (const Approach& a : approaches()) {
+    const ParticleState& p = p_[std::size_t(a.a)];
+    double speed = std::hypot(p.u1, p.u2);
+    if (!is_wall(a.b)) speed += std::hypot(p_[std::size_t(a.b)].u1, p_[std::size_t(a.b)].u2);
+    if (a.gap - col_.h_min <= 2 * dt * speed + closing(a.w, a.acc, 2 * dt) + 2 * window_) return true;
+  }
   return false;
 }
 
