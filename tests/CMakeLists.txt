@@ -98,7 +98,7 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
               infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
               cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-cylinder-re20 cfd-cylinder-re40 cfd-stokes-tube
-              cfd-sphere-wall-drag cfd-settling-cylinder cfd-feng-sedimentation)
+              cfd-sphere-wall-drag cfd-settling-cylinder cfd-feng-sedimentation cfd-sphere-wall-bounce)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()
@@ -111,9 +111,11 @@ set_tests_properties(validation.verify.cfd-sphere-wall-drag PROPERTIES TIMEOUT 4
 set_tests_properties(validation.verify.cfd-settling-cylinder PROPERTIES TIMEOUT 700)
 # A 6 s free fall on 15k cells and three steady held-disc runs: ~80 s (measured).
 set_tests_properties(validation.verify.cfd-feng-sedimentation PROPERTIES TIMEOUT 400)
+# Two bouncing-sphere runs, 3k and 12k cells: 38 s (measured).
+set_tests_properties(validation.verify.cfd-sphere-wall-bounce PROPERTIES TIMEOUT 300)
 # The report (the README's main job) is written and says every check passed.
-# It runs every check once more on one core: ~7 min (the CFD checks), more
-# while the other tests share the machine.
+# It runs every check once more, on two workers (run_checks): the settling
+# check (~265 s) is the longest, more while the other tests share the machine.
 add_test(NAME validation.report COMMAND bouncekit report --out ${CMAKE_BINARY_DIR}/test-report)
 set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 900
                      PASS_REGULAR_EXPRESSION "every check passed")

@@ -18,6 +18,8 @@ add_library(bouncekit_verify
   src/check_cfd_stokes.cpp
   src/check_cfd_settling.cpp
   src/check_cfd_feng.cpp
+  src/check_cfd_bounce.cpp
+  src/case_text.cpp
   src/figures.cpp
   src/report.cpp)
 target_include_directories(bouncekit_verify PUBLIC include)

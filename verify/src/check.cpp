@@ -108,13 +108,16 @@ const std::vector<Check>& all_checks() {
        check_cfd_sphere_wall_drag},
       {"cfd-feng-sedimentation", "Cylinder sedimenting in a vertical channel: centreline migration, free against held drag, terminal Re against 6.28 (DLM, moving domain)",
        check_cfd_feng_sedimentation},
+      {"cfd-sphere-wall-bounce", "Steel sphere bouncing on a wall in oil: contact caught at h_min, the jump, approach Re and St against the paper (§4, §5.3, Fig. 12)",
+       check_cfd_sphere_wall_bounce},
     };
     // Quick-mode seconds on one core, measured in the report of a fresh clone
     // (2026-12-15, ctest -j2): the order of run_checks on several workers.
     const std::pair<const char*, double> cost[] = {
         {"cfd-settling-cylinder", 265}, {"cfd-sphere-wall-drag", 92}, {"cfd-feng-sedimentation", 71},
         {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
-        {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3}};
+        {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3},
+        {"cfd-sphere-wall-bounce", 38}};
     for (Check& c : v)
       for (const auto& [name, s] : cost)
         if (c.name == name) c.cost_s = s;

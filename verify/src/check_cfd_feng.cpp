@@ -47,6 +47,7 @@
 #include "bouncekit/format.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/verify/check.hpp"
+#include "case_text.hpp"
 
 namespace bouncekit::verify {
 namespace {
@@ -56,26 +57,12 @@ namespace fs = std::filesystem;
 constexpr double kReRef = 6.28;
 constexpr double kPi = 3.14159265358979323846;
 
-std::string read_all(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  if (!in) throw InputError(f.string() + ": cannot read");
-  std::ostringstream o;
-  o << in.rdbuf();
-  return o.str();
-}
-
-void replace_once(std::string& text, const std::string& from, const std::string& to, const fs::path& file) {
-  const auto k = text.find(from);
-  if (k == std::string::npos) throw InputError(file.string() + ": expected the line '" + from + "' (the quick grid replaces it)");
-  text.replace(k, from.size(), to);
-}
-
 struct Trajectory {
   std::vector<double> t, x, y, v;
 };
 
 Trajectory read_trajectory(const fs::path& csv) {
-  std::istringstream in(read_all(csv));
+  std::istringstream in(read_text_file(csv));
   std::string line;
   std::vector<std::string> cols;
   Trajectory tr;
@@ -115,7 +102,7 @@ struct FengRun {
 };
 
 FengRun run_feng(const fs::path& case_file, bool quick, double t_max, const fs::path& dir) {
-  std::string text = read_all(case_file);
+  std::string text = read_text_file(case_file);
   if (quick) {
     replace_once(text, "segments = [{length = 0.75, cells = 100}]", "segments = [{length = 0.75, cells = 30}]",
                  case_file);
@@ -155,7 +142,7 @@ FengRun run_feng(const fs::path& case_file, bool quick, double t_max, const fs::
       break;
     }
   }
-  const auto j = nlohmann::json::parse(read_all(opt.out / "summary.json"));
+  const auto j = nlohmann::json::parse(read_text_file(opt.out / "summary.json"));
   r.t = j["t"].get<double>();
   r.steps = j["steps"].get<long>();
   r.outer = j["outer_iterations_total"].get<long>();
@@ -212,7 +199,7 @@ Held run_held(const cfd::CfdCase& free_case, double h, double U, const fs::path&
   opt.quiet = true;
   fs::remove_all(opt.out);
   cfd::run_case(c, opt);
-  const auto j = nlohmann::json::parse(read_all(opt.out / "summary.json"));
+  const auto j = nlohmann::json::parse(read_text_file(opt.out / "summary.json"));
   if (!j["converged"].get<bool>()) throw NumericalError((dir / "case.toml").string() + ": no steady state by t = 50 s");
   Held r;
   r.drag = j["particles"][0]["fy"].get<double>();

@@ -105,5 +105,6 @@ CheckResult check_cfd_stokes_tube(const CheckContext&);
 CheckResult check_cfd_sphere_wall_drag(const CheckContext&);
 CheckResult check_cfd_settling_cylinder(const CheckContext&);
 CheckResult check_cfd_feng_sedimentation(const CheckContext&);
+CheckResult check_cfd_sphere_wall_bounce(const CheckContext&);
 
 }  // namespace bouncekit::verify

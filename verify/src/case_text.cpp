@@ -1,0 +1,57 @@
+#include "case_text.hpp"
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "bouncekit/error.hpp"
+
+namespace bouncekit::verify {
+
+std::string read_text_file(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  if (!in) throw InputError(f.string() + ": cannot read");
+  std::ostringstream o;
+  o << in.rdbuf();
+  return o.str();
+}
+
+void replace_once(std::string& text, const std::string& from, const std::string& to,
+                  const std::filesystem::path& file) {
+  const auto k = text.find(from);
+  if (k == std::string::npos) throw InputError(file.string() + ": expected the text '" + from + "' (the check replaces it)");
+  text.replace(k, from.size(), to);
+}
+
+std::map<std::string, std::vector<double>> read_csv_columns(const std::filesystem::path& csv) {
+  std::istringstream in(read_text_file(csv));
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> out;
+  int line_no = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    if (names.empty()) {
+      names = f;
+      continue;
+    }
+    if (f.size() != names.size())
+      throw InputError(csv.string() + ":" + std::to_string(line_no) + ": " + std::to_string(f.size()) +
+                       " fields, the header has " + std::to_string(names.size()));
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      double v = 0;
+      try {
+        v = std::stod(f[k]);
+      } catch (const std::exception&) {
+        v = std::numeric_limits<double>::quiet_NaN();  // text fields (a contact's body) read as NaN
+      }
+      out[names[k]].push_back(v);
+    }
+  }
+  return out;
+}
+
+}  // namespace bouncekit::verify

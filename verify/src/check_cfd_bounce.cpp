@@ -1,0 +1,187 @@
+// Check `cfd-sphere-wall-bounce` (issue 4, case d; paper §5.3, Fig. 12): a
+// steel sphere (d = 0.3 cm, rho_p = 7.8) released from rest, its centre 0.6 cm
+// above a glass wall in oil (rho_f = 0.935, mu = 0.1 P), axisymmetric, contact at
+// h_min = 0.302 um with e_dc = 0.97 (the collision strategy of §4). It runs
+// verify/cases/sphere-wall-bounce.toml through run_case on two grids, the
+// case file's d/h = 16 and d/h = 32 (--full: 32 and 64), dt halved with h.
+// Items, on every grid:
+//   - the contact is caught within the window: |gap - h_min| <= 1% h_min (the issue);
+//   - the gap never goes below h_min by more than the window (no overlap);
+//   - the jump is -e_dc times the approach velocity (eq 4.8, a wall): round-off;
+// on the finer grid, against the paper:
+//   - the approach Re = rho_f V d / mu against 62.7 and St = rho_p V d / (9 mu)
+//     against 58, within 5% (the digitisation of such values is good to
+//     ~4%, reference README); V is the largest approach speed;
+// and reported: the grid change of V, the velocity drop over the last part
+// of the approach (the paper: about 5%), eps = V(t_c + 1 ms) / V(t_c^-)
+// against the paper's ~0.5 at this h_min (Fig. 13).
+// Measured (quick): V_max 22.81 / 22.71 cm/s at d/h 16 / 32, so Re 63.7 and
+// St 59.0 on the finer (the paper 62.7, 58); caught within 0.51% of h_min;
+// eps(1 ms) 1.16 / 0.85 against the paper's ~0.5: the film is not resolved
+// on these grids and eps is not grid-converged (reported only).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/cfd/case.hpp"
+#include "bouncekit/cfd/run.hpp"
+#include "bouncekit/error.hpp"
+#include "bouncekit/format.hpp"
+#include "bouncekit/gnuplot.hpp"
+#include "bouncekit/verify/check.hpp"
+#include "case_text.hpp"
+
+namespace bouncekit::verify {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kReRef = 62.7, kStRef = 58.0, kEpsRef = 0.5;
+constexpr int kCaseFilePerD = 16;  // the case file's grid and dt
+
+struct BounceRun {
+  int per_d = 0;
+  double dt = 0, h_min = 0, e_dc = 0, d = 0, rho_f = 0, rho_p = 0, mu = 0;
+  double v_max = 0, v_c = 0, t_c = NAN, gap_c = NAN, w_jump = NAN, min_gap = NAN, eps_1ms = NAN, seconds = 0;
+  std::size_t contacts = 0;
+  std::vector<double> t, h, v;
+};
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  const auto it = std::lower_bound(x.begin(), x.end(), at);
+  if (it == x.begin() || it == x.end()) return NAN;
+  const std::size_t k = std::size_t(it - x.begin());
+  return y[k - 1] + (at - x[k - 1]) / (x[k] - x[k - 1]) * (y[k] - y[k - 1]);
+}
+
+BounceRun run_bounce(int per_d, const fs::path& dir) {
+  const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "sphere-wall-bounce.toml";
+  std::string text = read_text_file(file);
+  const double f = double(kCaseFilePerD) / per_d;
+  char fine[64], dt[64];
+  std::snprintf(fine, sizeof fine, "fine = %.10g,", 0.01875 * f);
+  std::snprintf(dt, sizeof dt, "\ndt = %.10g\n", 2e-4 * f);
+  replace_once(text, "fine = 0.01875,", fine, file);  // z
+  replace_once(text, "fine = 0.01875,", fine, file);  // r
+  replace_once(text, "\ndt = 2e-4\n", dt, file);
+  ensure_directory(dir);
+  write_file_atomic(dir / "case.toml", text);
+  const cfd::CfdCase c = cfd::load_case(dir / "case.toml");
+  cfd::RunOptions opt;
+  opt.out = dir / "run";
+  opt.quiet = true;
+  fs::remove_all(opt.out);
+  const auto t0 = std::chrono::steady_clock::now();
+  cfd::run_case(c, opt);
+  BounceRun r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.per_d = per_d;
+  r.dt = *c.dt;
+  r.h_min = c.simple.collision.h_min;
+  r.e_dc = c.simple.collision.e_dc;
+  r.d = 2 * c.particles.at(0).radius;
+  r.rho_f = c.density;
+  r.rho_p = c.particles[0].density;
+  r.mu = c.viscosity;
+  auto ts = read_csv_columns(opt.out / "timeseries.csv");
+  r.t = ts.at("t");
+  r.h = ts.at("p1_gap");
+  r.v = ts.at("p1_u");
+  r.min_gap = *std::min_element(r.h.begin(), r.h.end());
+  auto cs = read_csv_columns(opt.out / "contacts.csv");
+  r.contacts = cs["t_start"].size();
+  if (r.contacts > 0) {
+    r.t_c = cs.at("t_start")[0];
+    r.gap_c = cs.at("gap_start")[0];
+    r.v_c = -cs.at("w_pre")[0];  // the wall is below: w = n.(0 - U), n = -z
+    r.w_jump = cs.at("w_jump")[0];
+    r.eps_1ms = interpolate(r.t, r.v, r.t_c + 1e-3) / r.v_c;
+  }
+  for (std::size_t k = 0; k < r.t.size() && !(r.t[k] > r.t_c); ++k) r.v_max = std::max(r.v_max, -r.v[k]);
+  return r;
+}
+
+}  // namespace
+
+CheckResult check_cfd_sphere_wall_bounce(const CheckContext& ctx) {
+  const fs::path base = ctx.report_dir.empty() ? fs::temp_directory_path() / "bouncekit-verify-bounce"
+                                               : ctx.report_dir / "runs" / "cfd-sphere-wall-bounce";
+  const std::vector<int> grids = ctx.full ? std::vector<int>{32, 64} : std::vector<int>{16, 32};
+  std::vector<BounceRun> runs;
+  for (int n : grids) runs.push_back(run_bounce(n, base / ("d_over_h_" + std::to_string(n))));
+  CheckResult res;
+  res.run_dir = (base / ("d_over_h_" + std::to_string(grids.back())) / "run").string();
+  res.summary = "Steel sphere (d = 0.3, rho_p = 7.8) released from rest in oil (rho_f = 0.935, mu = 0.1), "
+                "axisymmetric, contact at h_min = 0.302 um, e_dc = 0.97 (paper §5.3, Fig. 12); centre released 0.6 cm "
+                "above the wall.";
+  for (const BounceRun& r : runs) {
+    const std::string g = "d/h " + std::to_string(r.per_d) + ": ";
+    char buf[200];
+    std::snprintf(buf, sizeof buf, " d/h = %d: dt %g, %.1f s.", r.per_d, r.dt, r.seconds);
+    res.summary += buf;
+    res.items.push_back({g + "contacts", double(r.contacts), 1, 0, Compare::above,
+                         "the bounce (and later ones; the items below are the first's)"});
+    res.items.push_back({g + "|gap when caught - h_min| / h_min", std::abs(r.gap_c - r.h_min) / r.h_min, 0.01, 0,
+                         Compare::below, "the catch window: within 1% of h_min (issue 4)"});
+    res.items.push_back({g + "smallest gap / h_min", r.min_gap / r.h_min, 0.99, 0, Compare::above,
+                         "never below the window: no overlap"});
+    res.items.push_back({g + "jump / (-e_dc V-) - 1", r.w_jump / (r.e_dc * r.v_c) - 1, 0, 1e-12, Compare::abs,
+                         "eq 4.8 for a wall, V+ = -e_dc V-: round-off"});
+    res.items.push_back({g + "velocity drop before contact (V_max - V_c) / V_max", (r.v_max - r.v_c) / r.v_max, NAN,
+                         NAN, Compare::report, "the paper: about 5% on its grid (0.0003 cm at the contact)"});
+    res.items.push_back({g + "eps = V(t_c + 1 ms) / V(t_c-)", r.eps_1ms, kEpsRef, NAN, Compare::report,
+                         "the paper's Fig. 13 at this h_min: ~0.5 (needs the film resolved)"});
+  }
+  const BounceRun& fine = runs.back();
+  const BounceRun& coarse = runs.front();
+  const double re = fine.rho_f * fine.v_max * fine.d / fine.mu, st = fine.rho_p * fine.v_max * fine.d / (9 * fine.mu);
+  res.items.push_back({"grid change of the approach speed, d/h " + std::to_string(coarse.per_d) + " -> " +
+                           std::to_string(fine.per_d),
+                       fine.v_max / coarse.v_max - 1, NAN, NAN, Compare::report, "the mesh dependence"});
+  res.items.push_back({"approach Re = rho_f V d / mu, d/h " + std::to_string(fine.per_d), re, kReRef, 0.05, Compare::rel,
+                       "the paper's 62.7; 5%: the reading of a printed value"});
+  res.items.push_back({"impact St = rho_p V d / (9 mu), d/h " + std::to_string(fine.per_d), st, kStRef, 0.05,
+                       Compare::rel, "the paper's 58"});
+  res.notes.push_back("The DLM does not resolve the film below a cell, and with [collision] a wall's first cell layer "
+                      "stays fluid along the wall (cfd particles.cpp), so these grids give the dry jump and the "
+                      "fluid's deceleration after it, not the lubrication before it.");
+  if (!ctx.report_dir.empty()) {
+    std::string dat = "# bouncekit verify cfd-sphere-wall-bounce: t [s], h = gap [cm], V [cm/s]; one block per grid\n";
+    char buf[200];
+    for (const BounceRun& r : runs) {
+      for (std::size_t k = 0; k < r.t.size(); ++k) {
+        std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.8g\n", r.t[k], r.h[k], r.v[k]);
+        dat += buf;
+      }
+      dat += "\n\n";
+    }
+    Figure f;
+    f.title = "Steel sphere bouncing on a wall in oil (paper Fig. 12): gap and velocity";
+    f.xlabel = "t [s]";
+    f.ylabel = "h [cm]";
+    f.ylabel2 = "V [cm/s]";
+    f.multiplot_two_rows = true;
+    f.size = "900,800";
+    f.key = "top right";
+    f.preamble = {"set datafile separator ','"};
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::string idx = "index " + std::to_string(k), lab = "d/h = " + std::to_string(runs[k].per_d);
+      f.series.push_back({"sphere_wall_bounce.dat", "1:2", lab, "lines lw 2", idx});
+      f.panel_of.push_back(0);
+    }
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::string idx = "index " + std::to_string(k), lab = "d/h = " + std::to_string(runs[k].per_d);
+      f.series.push_back({"sphere_wall_bounce.dat", "1:3", lab, "lines lw 2", idx});
+      f.panel_of.push_back(1);
+    }
+    res.figures.push_back(draw_figure(ctx, "sphere_wall_bounce.dat", dat, "sphere_wall_bounce.png", f,
+                                      "Gap h(t) and velocity V(t) of the sphere, as in the paper's Fig. 12."));
+  }
+  return res;
+}
+
+}  // namespace bouncekit::verify
