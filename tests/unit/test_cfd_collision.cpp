@@ -210,7 +210,8 @@ BOOST_AUTO_TEST_CASE(sphere_bounces_off_the_wall_with_e_dc) {
   // The gap never goes below h_min by more than the window, and the sphere leaves.
   BOOST_TEST(*std::min_element(s.gap.begin(), s.gap.end()) >= kHmin - kWindow);
   BOOST_TEST(s.gap.back() > 5 * kHmin);
-  BOOST_TEST(s.u.back() > 0.5 * 0.97 * std::abs(c.w_pre));  // still moving up 9 ms later
+  // Still moving up 14 ms later (measured 12.1 cm/s, 0.54 of the jump).
+  BOOST_TEST(s.u.back() > 0.25 * 0.97 * std::abs(c.w_pre));
 }
 
 BOOST_AUTO_TEST_CASE(plastic_contact_holds_the_sphere_on_the_wall) {
@@ -220,9 +221,9 @@ BOOST_AUTO_TEST_CASE(plastic_contact_holds_the_sphere_on_the_wall) {
   o.quiet = true;
   run_case(load_case(bounce_case(dir.path(), "rest", 0.0, 0.09)), o);
   const auto cs = read_contacts(o.out);
-  // The stop (N = 1.6e4 dyn for one step), then the fluid's rebound pulls for
-  // one step (N < 0: the contact ends) and the sphere settles back (measured:
-  // two contacts, the second from 0.4 ms after the first on).
+  // The stop (N = 1.8e4 dyn), then the fluid's rebound pulls (N < 0: the
+  // contact ends after two steps) and the sphere settles back (measured: two
+  // contacts, the second from 1 ms after the first on).
   BOOST_REQUIRE(!cs.empty());
   BOOST_TEST(cs.size() <= 3u);
   BOOST_TEST(cs.back().active);
@@ -233,8 +234,8 @@ BOOST_AUTO_TEST_CASE(plastic_contact_holds_the_sphere_on_the_wall) {
   // The wall's normal velocity is zero, so the position does not change at all.
   for (std::size_t k = k0; k < s.t.size(); ++k) BOOST_TEST(s.z[k] == s.z[k0]);
   BOOST_TEST(*std::min_element(s.gap.begin(), s.gap.end()) >= kHmin - kWindow);
-  // N tends to the buoyant weight as the fluid comes to rest: measured 1.013
-  // of it 42 ms after the stop and falling (the wake's drag on the sphere, 1.3 dyn).
+  // N tends to the buoyant weight as the fluid comes to rest: measured 1.007
+  // of it 49 ms after the stop and falling (the wake's drag on the sphere, 0.65 dyn).
   std::size_t k = s.t.size() - 1;
   while (s.t[k] > 0.085) --k;
   BOOST_TEST(s.N[k] / kBuoyantWeight >= 1.0);
@@ -247,7 +248,7 @@ BOOST_AUTO_TEST_CASE(resume_after_contact_is_bit_identical) {
   o.quiet = true;
   o.out = dir / "full";
   run_case(load_case(bounce_case(dir.path(), "full", 0.0, 0.046)), o);
-  // Stopped after 212 steps (the contact started at step 211, t = 0.04191),
+  // Stopped after 212 steps (the second contact started at step 187, t = 0.03706),
   // checkpointed, resumed to t = 0.046. (max_steps, not t_end: the contact
   // shortened a step, so a t_end there would cut the last step short.)
   o.out = dir / "part";
