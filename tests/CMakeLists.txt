@@ -98,7 +98,8 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
               infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
               cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-cylinder-re20 cfd-cylinder-re40 cfd-stokes-tube
-              cfd-sphere-wall-drag cfd-settling-cylinder cfd-feng-sedimentation cfd-sphere-wall-bounce)
+              cfd-sphere-wall-drag cfd-settling-cylinder cfd-feng-sedimentation cfd-sphere-wall-bounce
+              cfd-gondret-st27 cfd-gondret-st152)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()

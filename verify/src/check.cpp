@@ -110,6 +110,10 @@ const std::vector<Check>& all_checks() {
        check_cfd_feng_sedimentation},
       {"cfd-sphere-wall-bounce", "Steel sphere bouncing on a wall in oil: contact caught at h_min, the jump, approach Re and St against the paper (§4, §5.3, Fig. 12)",
        check_cfd_sphere_wall_bounce},
+      {"cfd-gondret-st27", "Gondret et al. 2002 bouncing sphere, St 27: trajectory through the rebounds (§4)",
+       check_cfd_gondret_st27},
+      {"cfd-gondret-st152", "Gondret et al. 2002 bouncing sphere, St 152: trajectory through the rebounds (§4)",
+       check_cfd_gondret_st152},
     };
     // Quick-mode seconds on one core, measured in the report of a fresh clone
     // (2026-12-15, ctest -j2): the order of run_checks on several workers.
@@ -117,7 +121,7 @@ const std::vector<Check>& all_checks() {
         {"cfd-settling-cylinder", 265}, {"cfd-sphere-wall-drag", 92}, {"cfd-feng-sedimentation", 71},
         {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
         {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3},
-        {"cfd-sphere-wall-bounce", 38}};
+        {"cfd-sphere-wall-bounce", 38}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9}};
     for (Check& c : v)
       for (const auto& [name, s] : cost)
         if (c.name == name) c.cost_s = s;

@@ -41,11 +41,11 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kReRef = 62.7, kStRef = 58.0, kEpsRef = 0.5;
-constexpr int kCaseFilePerD = 16;  // the case file's grid and dt
 
 struct BounceRun {
   int per_d = 0;
   double dt = 0, h_min = 0, e_dc = 0, d = 0, rho_f = 0, rho_p = 0, mu = 0;
+  double u_in = 0, h_rebound = NAN;  // the initial speed; the largest gap after the first contact
   double v_max = 0, v_c = 0, t_c = NAN, gap_c = NAN, w_jump = NAN, min_gap = NAN, eps_1ms = NAN, seconds = 0;
   std::size_t contacts = 0;
   std::vector<double> t, h, v;
@@ -58,16 +58,20 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
   return y[k - 1] + (at - x[k - 1]) / (x[k] - x[k - 1]) * (y[k] - y[k - 1]);
 }
 
-BounceRun run_bounce(int per_d, const fs::path& dir) {
-  const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "sphere-wall-bounce.toml";
+// Runs verify/cases/<name>.toml with its grid refined from the file's d/h =
+// per_d0 (smallest cell `fine0`, step dt0) to per_d (dt scaled with h).
+BounceRun run_bounce(const std::string& name, double fine0, const std::string& dt0, int per_d0, int per_d,
+                     const fs::path& dir) {
+  const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / (name + ".toml");
   std::string text = read_text_file(file);
-  const double f = double(kCaseFilePerD) / per_d;
-  char fine[64], dt[64];
-  std::snprintf(fine, sizeof fine, "fine = %.10g,", 0.01875 * f);
-  std::snprintf(dt, sizeof dt, "\ndt = %.10g\n", 2e-4 * f);
-  replace_once(text, "fine = 0.01875,", fine, file);  // z
-  replace_once(text, "fine = 0.01875,", fine, file);  // r
-  replace_once(text, "\ndt = 2e-4\n", dt, file);
+  const double f = double(per_d0) / per_d;
+  char from[64], fine[64], dt[64];
+  std::snprintf(from, sizeof from, "fine = %.10g,", fine0);
+  std::snprintf(fine, sizeof fine, "fine = %.10g,", fine0 * f);
+  std::snprintf(dt, sizeof dt, "\ndt = %.10g\n", std::stod(dt0) * f);
+  replace_once(text, from, fine, file);  // z
+  replace_once(text, from, fine, file);  // r
+  replace_once(text, "\ndt = " + dt0 + "\n", dt, file);
   ensure_directory(dir);
   write_file_atomic(dir / "case.toml", text);
   const cfd::CfdCase c = cfd::load_case(dir / "case.toml");
@@ -78,6 +82,7 @@ BounceRun run_bounce(int per_d, const fs::path& dir) {
   const auto t0 = std::chrono::steady_clock::now();
   cfd::run_case(c, opt);
   BounceRun r;
+  r.u_in = -c.particles.at(0).u1;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.per_d = per_d;
   r.dt = *c.dt;
@@ -102,6 +107,8 @@ BounceRun run_bounce(int per_d, const fs::path& dir) {
     r.eps_1ms = interpolate(r.t, r.v, r.t_c + 1e-3) / r.v_c;
   }
   for (std::size_t k = 0; k < r.t.size() && !(r.t[k] > r.t_c); ++k) r.v_max = std::max(r.v_max, -r.v[k]);
+  for (std::size_t k = 0; k < r.t.size(); ++k)
+    if (r.t[k] > r.t_c) r.h_rebound = std::isnan(r.h_rebound) ? r.h[k] : std::max(r.h_rebound, r.h[k]);
   return r;
 }
 
@@ -112,7 +119,8 @@ CheckResult check_cfd_sphere_wall_bounce(const CheckContext& ctx) {
                                                : ctx.report_dir / "runs" / "cfd-sphere-wall-bounce";
   const std::vector<int> grids = ctx.full ? std::vector<int>{32, 64} : std::vector<int>{16, 32};
   std::vector<BounceRun> runs;
-  for (int n : grids) runs.push_back(run_bounce(n, base / ("d_over_h_" + std::to_string(n))));
+  for (int n : grids)
+    runs.push_back(run_bounce("sphere-wall-bounce", 0.01875, "2e-4", 16, n, base / ("d_over_h_" + std::to_string(n))));
   CheckResult res;
   res.run_dir = (base / ("d_over_h_" + std::to_string(grids.back())) / "run").string();
   res.summary = "Steel sphere (d = 0.3, rho_p = 7.8) released from rest in oil (rho_f = 0.935, mu = 0.1), "
@@ -182,6 +190,78 @@ CheckResult check_cfd_sphere_wall_bounce(const CheckContext& ctx) {
                                       "Gap h(t) and velocity V(t) of the sphere, as in the paper's Fig. 12."));
   }
   return res;
+}
+
+namespace {
+
+// Gondret et al. 2002 (reference README): the sphere is set moving at u_in
+// towards the wall from a gap of d/2 and bounces (e_dc = 0.97, h_min = 1e-4 d).
+// The issue asks for the trajectory h(t) through at least the first rebound:
+// checked are the contact (caught within the window, no overlap, the jump)
+// and that the sphere leaves the wall by more than 0.1 d; reported are the
+// impact speed against u_in (it starts impulsively from a fluid at rest, and
+// drag and gravity act over the d/2), Re and St at impact, eps(1 ms) and the
+// height of the first rebound.
+CheckResult check_gondret(const CheckContext& ctx, const std::string& name, double fine0, const std::string& dt0,
+                          double st_ref, double re_ref) {
+  const fs::path base = ctx.report_dir.empty() ? fs::temp_directory_path() / ("bouncekit-verify-" + name)
+                                               : ctx.report_dir / "runs" / ("cfd-" + name);
+  const int per_d = ctx.full ? 32 : 16;
+  const BounceRun r = run_bounce(name, fine0, dt0, 16, per_d, base);
+  CheckResult res;
+  res.run_dir = (base / "run").string();
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "Gondret et al. 2002 bouncing sphere, St %g (Re %g): d = %g cm, rho_p/rho_f = %g, u_in = %g cm/s from "
+                "a gap d/2; axisymmetric, d/h = %d, dt %g, %.1f s.",
+                st_ref, re_ref, r.d, r.rho_p / r.rho_f, r.u_in, per_d, r.dt, r.seconds);
+  res.summary = buf;
+  res.items.push_back({"contacts", double(r.contacts), 1, 0, Compare::above, "the first bounce (and any later ones)"});
+  res.items.push_back({"|gap when caught - h_min| / h_min", std::abs(r.gap_c - r.h_min) / r.h_min, 0.01, 0,
+                       Compare::below, "the catch window: within 1% of h_min"});
+  res.items.push_back({"smallest gap / h_min", r.min_gap / r.h_min, 0.99, 0, Compare::above, "no overlap"});
+  res.items.push_back({"jump / (-e_dc V-) - 1", r.w_jump / (r.e_dc * r.v_c) - 1, 0, 1e-12, Compare::abs,
+                       "eq 4.8 for a wall: round-off"});
+  res.items.push_back({"height of the first rebound / d", r.h_rebound / r.d, 0.1, 0, Compare::above,
+                       "the sphere rebounds (St above ~10: Gondret et al.)"});
+  res.items.push_back({"impact speed / u_in", r.v_c / r.u_in, 1, NAN, Compare::report,
+                       "below 1: the impulsive start and the drag over the d/2"});
+  res.items.push_back({"Re at impact", r.rho_f * r.v_c * r.d / r.mu, re_ref, NAN, Compare::report, "rho_f V d / mu"});
+  res.items.push_back({"St at impact", r.rho_p * r.v_c * r.d / (9 * r.mu), st_ref, NAN, Compare::report,
+                       "rho_p V d / (9 mu)"});
+  res.items.push_back({"eps = V(t_c + 1 ms) / V(t_c-)", r.eps_1ms, NAN, NAN, Compare::report,
+                       "the film is not resolved at this grid"});
+  if (!ctx.report_dir.empty()) {
+    std::string dat = "# bouncekit verify cfd-" + name + ": t [s], h = gap [cm], V [cm/s]\n";
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.8g\n", r.t[k], r.h[k], r.v[k]);
+      dat += buf;
+    }
+    Figure f;
+    f.title = "Gondret et al. 2002, St " + fmt_g(st_ref) + ": gap and velocity of the bouncing sphere";
+    f.xlabel = "t [s]";
+    f.ylabel = "h [cm]";
+    f.ylabel2 = "V [cm/s]";
+    f.multiplot_two_rows = true;
+    f.size = "900,800";
+    f.key = "top right";
+    f.preamble = {"set datafile separator ','"};
+    f.series.push_back({name + ".dat", "1:2", "CFD, d/h = " + std::to_string(per_d), "lines lw 2", ""});
+    f.series.push_back({name + ".dat", "1:3", "CFD, d/h = " + std::to_string(per_d), "lines lw 2", ""});
+    f.panel_of = {0, 1};
+    res.figures.push_back(draw_figure(ctx, name + ".dat", dat, name + ".png", f,
+                                      "Trajectory h(t) and velocity V(t) through the rebounds (Gondret et al. 2002 setup)."));
+  }
+  return res;
+}
+
+}  // namespace
+
+CheckResult check_cfd_gondret_st27(const CheckContext& ctx) {
+  return check_gondret(ctx, "gondret-st27", 0.0375, "0.00018", 27, 30);
+}
+CheckResult check_cfd_gondret_st152(const CheckContext& ctx) {
+  return check_gondret(ctx, "gondret-st152", 0.01875, "8e-05", 152, 164);
 }
 
 }  // namespace bouncekit::verify
