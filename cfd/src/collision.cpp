@@ -72,7 +72,7 @@ std::string contacts_csv(const std::vector<Contact>& all, const std::vector<std:
 }
 
 namespace {
-constexpr std::size_t kContactFields = 16;
+constexpr std::size_t kContactFields = 17;
 }
 
 std::vector<double> pack_contacts(const std::vector<Contact>& all) {
@@ -80,7 +80,7 @@ std::vector<double> pack_contacts(const std::vector<Contact>& all) {
   a.reserve(all.size() * kContactFields);
   for (const Contact& c : all)
     a.insert(a.end(), {double(c.a), double(c.b), c.n1, c.n2, c.t_start, c.t_end, c.gap_start, c.w_pre, c.w_jump,
-                       c.w_post, c.w_end, c.N, c.N_max, c.impulse, c.active ? 1.0 : 0.0, c.jump ? 1.0 : 0.0});
+                       c.w_post, c.w_end, c.N, c.N_max, c.impulse, c.active ? 1.0 : 0.0, c.jump ? 1.0 : 0.0, double(c.settle)});
   return a;
 }
 
@@ -106,6 +106,7 @@ std::vector<Contact> unpack_contacts(const std::vector<double>& a) {
     c.impulse = v[13];
     c.active = v[14] != 0;
     c.jump = v[15] != 0;
+    c.settle = int(v[16]);
     all.push_back(c);
   }
   return all;

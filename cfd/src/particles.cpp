@@ -482,6 +482,12 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
   refresh_cell_fraction(g);
 }
 
+bool ParticleSystem::tight_iteration() const {
+  for (const Contact& c : contacts_)
+    if ((c.active && c.jump) || c.settle > 0) return true;
+  return false;
+}
+
 bool ParticleSystem::in_contact(int a, int b) const {
   // b = 0x7fffffff: in contact with anything.
   for (const Contact& c : contacts_)
@@ -499,6 +505,8 @@ void ParticleSystem::update_contacts(double t, double dt) {
   for (std::size_t c = 0; c < contacts_.size(); ++c)
     if (contacts_[c].active) act.push_back(c);
   for (ParticleState& q : p_) q.contact_force = 0;
+  for (Contact& k : contacts_)
+    if (!k.active && k.settle > 0) --k.settle;
   if (act.empty()) return;
   const auto m = long(act.size());
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * long(p_.size()), m);
@@ -530,6 +538,9 @@ void ParticleSystem::update_contacts(double t, double dt) {
     if (first) {
       k.w_post = w;
       k.jump = false;
+      k.settle = 2;  // the jump step and the two after it: see tight_iteration()
+    } else if (k.settle > 0) {
+      --k.settle;
     }
     // The end: a tensile N, or the bodies separating after a jump (e_dc > 0).
     if (k.N <= 0 || (first && col_.e_dc > 0)) {

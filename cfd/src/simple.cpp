@@ -120,7 +120,8 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
   apply_boundary_velocity(grid_, bc_, s.u, s.v);
   rep.seconds_momentum += since(t0);
   particles_.begin_step();
-  for (int k = 1; k <= set_.max_outer; ++k) {
+  const int max_outer = particles_.tight_iteration() ? 10 * set_.max_outer : set_.max_outer;
+  for (int k = 1; k <= max_outer; ++k) {
     const XFaceField uk = s.u;
     const YFaceField vk = s.v;
     t0 = Clock::now();

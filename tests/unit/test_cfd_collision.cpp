@@ -210,8 +210,8 @@ BOOST_AUTO_TEST_CASE(sphere_bounces_off_the_wall_with_e_dc) {
   // The gap never goes below h_min by more than the window, and the sphere leaves.
   BOOST_TEST(*std::min_element(s.gap.begin(), s.gap.end()) >= kHmin - kWindow);
   BOOST_TEST(s.gap.back() > 5 * kHmin);
-  // Still moving up 14 ms later (measured 12.1 cm/s, 0.54 of the jump).
-  BOOST_TEST(s.u.back() > 0.25 * 0.97 * std::abs(c.w_pre));
+  // Still moving up 14 ms later (measured 6.5 cm/s, 0.30 of the jump).
+  BOOST_TEST(s.u.back() > 0.15 * 0.97 * std::abs(c.w_pre));
 }
 
 BOOST_AUTO_TEST_CASE(plastic_contact_holds_the_sphere_on_the_wall) {
@@ -221,9 +221,9 @@ BOOST_AUTO_TEST_CASE(plastic_contact_holds_the_sphere_on_the_wall) {
   o.quiet = true;
   run_case(load_case(bounce_case(dir.path(), "rest", 0.0, 0.09)), o);
   const auto cs = read_contacts(o.out);
-  // The stop (N = 1.8e4 dyn), then the fluid's rebound pulls (N < 0: the
-  // contact ends after two steps) and the sphere settles back (measured: two
-  // contacts, the second from 1 ms after the first on).
+  // The stop, held from then on (measured: one contact; with 20 instead of
+  // 200 SIMPLE iterations in the steps after the jump the fluid's rebound
+  // pulled, N < 0, and a second contact followed 1 ms later).
   BOOST_REQUIRE(!cs.empty());
   BOOST_TEST(cs.size() <= 3u);
   BOOST_TEST(cs.back().active);
@@ -248,7 +248,7 @@ BOOST_AUTO_TEST_CASE(resume_after_contact_is_bit_identical) {
   o.quiet = true;
   o.out = dir / "full";
   run_case(load_case(bounce_case(dir.path(), "full", 0.0, 0.046)), o);
-  // Stopped after 212 steps (the second contact started at step 187, t = 0.03706),
+  // Stopped after 212 steps (the contact started at t = 0.03603, step 182),
   // checkpointed, resumed to t = 0.046. (max_steps, not t_end: the contact
   // shortened a step, so a t_end there would cut the last step short.)
   o.out = dir / "part";

@@ -17,8 +17,8 @@
 // against the paper's ~0.5 at this h_min (Fig. 13).
 // Measured (quick): V_max 22.81 / 22.71 cm/s at d/h 16 / 32, so Re 63.7 and
 // St 59.0 on the finer (the paper 62.7, 58); caught within 0.51% of h_min;
-// eps(1 ms) 1.16 / 0.85 against the paper's ~0.5: the film is not resolved
-// on these grids and eps is not grid-converged (reported only).
+// eps(1 ms) 0.870 / 0.851 (grid change 2.2%) against the paper's ~0.5: the film is not resolved
+// on these grids (reported only).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

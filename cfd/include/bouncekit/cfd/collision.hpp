@@ -62,6 +62,7 @@ struct Contact {
   double impulse = 0;          // sum N dt over the contact
   bool active = true;
   bool jump = true;            // the first step of the contact is still to come (or in progress)
+  int settle = 0;              // steps after the jump still run with more SIMPLE iterations
 };
 
 struct ContactRow {
@@ -82,7 +83,7 @@ std::vector<double> solve_contacts(std::vector<Eigen::Vector3d>& x, const std::v
 std::string contacts_csv(const std::vector<Contact>& all, const std::vector<std::string>& wall_names,
                          const std::vector<std::string>& comments);
 
-// Checkpoint form of the contacts (every field, 16 numbers a contact).
+// Checkpoint form of the contacts (every field, 17 numbers a contact).
 std::vector<double> pack_contacts(const std::vector<Contact>& all);
 std::vector<Contact> unpack_contacts(const std::vector<double>& a);
 

@@ -143,6 +143,11 @@ class ParticleSystem {
   bool contact_near(double dt) const;
   // After end_step: a gap went below the window (the step must be redone).
   bool overshoot() const { return overshoot_ > 0; }
+  // A contact's jump changes the flow at once: its step and the next two take
+  // more SIMPLE iterations (SimpleSolver::step). Measured, sphere-wall-bounce:
+  // mass residual 353 U_ref after the jump step with 20 outer iterations and
+  // the sphere kicked up by 26% the step after; 0.85 with 200, a smooth decay.
+  bool tight_iteration() const;
   // The step to retry with after an overshoot of a step of length dt.
   double retry_time_step(double dt) const { return overshoot_ * dt; }
 
