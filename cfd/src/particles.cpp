@@ -179,15 +179,8 @@ void ParticleSystem::begin_step() {
     for (const Approach& a : approaches()) gap0_.push_back(a.gap);
   // A contact's jump happens at t_c, the start of its first step (eqs 4.9-4.10):
   // the position update starts from the velocities after it.
-  const std::vector<ContactRow> rows = contact_rows(true);
-  if (rows.empty()) return;
-  std::vector<Eigen::Vector3d> x(p_.size());
-  std::vector<Eigen::Matrix3d> kinv(p_.size(), Eigen::Matrix3d::Zero());
-  for (std::size_t k = 0; k < p_.size(); ++k) {
-    x[k] = Eigen::Vector3d(p_[k].u1, p_[k].u2, p_[k].omega);
-    if (p_[k].spec.motion == Motion::free) kinv[k].diagonal() << 1 / p_[k].mass, 1 / p_[k].mass, 0;
-  }
-  solve_contacts(x, kinv, rows);
+  if (contact_rows(true).empty()) return;
+  const std::vector<Eigen::Vector3d> x = contact_velocities();
   for (std::size_t k = 0; k < p_.size(); ++k) {
     u1_pos_[k] = x[k][0];
     u2_pos_[k] = x[k][1];
@@ -270,9 +263,7 @@ std::vector<ContactRow> ParticleSystem::contact_rows(bool velocities) const {
   return rows;
 }
 
-void ParticleSystem::constrain_contact_velocities() {
-  const std::vector<ContactRow> rows = contact_rows(true);
-  if (rows.empty()) return;
+std::vector<Eigen::Vector3d> ParticleSystem::contact_velocities() const {
   std::vector<Eigen::Vector3d> x(p_.size());
   std::vector<Eigen::Matrix3d> kinv(p_.size(), Eigen::Matrix3d::Zero());
   for (std::size_t k = 0; k < p_.size(); ++k) {
@@ -280,7 +271,13 @@ void ParticleSystem::constrain_contact_velocities() {
     // A normal impulse J changes U by J n / M and not omega (frictionless, through the centre).
     if (p_[k].spec.motion == Motion::free) kinv[k].diagonal() << 1 / p_[k].mass, 1 / p_[k].mass, 0;
   }
-  solve_contacts(x, kinv, rows);
+  solve_contacts(x, kinv, contact_rows(true));
+  return x;
+}
+
+void ParticleSystem::constrain_contact_velocities() {
+  if (contact_rows(true).empty()) return;
+  const std::vector<Eigen::Vector3d> x = contact_velocities();
   for (std::size_t k = 0; k < p_.size(); ++k)
     if (p_[k].spec.motion == Motion::free) {
       p_[k].u1 = x[k][0];

@@ -112,6 +112,36 @@ BounceRun run_bounce(const std::string& name, double fine0, const std::string& d
   return r;
 }
 
+// h(t) and V(t) of the runs, one data block each, in a two-panel figure (the paper's Fig. 12).
+FigureRef draw_bounce_figure(const CheckContext& ctx, const std::string& stem, const std::string& title,
+                             const std::vector<const BounceRun*>& runs, const std::string& caption) {
+  std::string dat = "# bouncekit verify " + stem + ": t [s], h = gap [cm], V [cm/s]; one block per grid\n";
+  char buf[200];
+  for (const BounceRun* r : runs) {
+    for (std::size_t k = 0; k < r->t.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.8g\n", r->t[k], r->h[k], r->v[k]);
+      dat += buf;
+    }
+    dat += "\n\n";
+  }
+  Figure f;
+  f.title = title;
+  f.xlabel = "t [s]";
+  f.ylabel = "h [cm]";
+  f.ylabel2 = "V [cm/s]";
+  f.multiplot_two_rows = true;
+  f.size = "900,800";
+  f.key = "top right";
+  f.preamble = {"set datafile separator ','"};
+  for (int panel = 0; panel < 2; ++panel)
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      f.series.push_back({stem + ".dat", panel == 0 ? "1:2" : "1:3", "CFD, d/h = " + std::to_string(runs[k]->per_d),
+                          "lines lw 2", "index " + std::to_string(k)});
+      f.panel_of.push_back(panel);
+    }
+  return draw_figure(ctx, stem + ".dat", dat, stem + ".png", f, caption);
+}
+
 }  // namespace
 
 CheckResult check_cfd_sphere_wall_bounce(const CheckContext& ctx) {
@@ -158,36 +188,11 @@ CheckResult check_cfd_sphere_wall_bounce(const CheckContext& ctx) {
                       "stays fluid along the wall (cfd particles.cpp), so these grids give the dry jump and the "
                       "fluid's deceleration after it, not the lubrication before it.");
   if (!ctx.report_dir.empty()) {
-    std::string dat = "# bouncekit verify cfd-sphere-wall-bounce: t [s], h = gap [cm], V [cm/s]; one block per grid\n";
-    char buf[200];
-    for (const BounceRun& r : runs) {
-      for (std::size_t k = 0; k < r.t.size(); ++k) {
-        std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.8g\n", r.t[k], r.h[k], r.v[k]);
-        dat += buf;
-      }
-      dat += "\n\n";
-    }
-    Figure f;
-    f.title = "Steel sphere bouncing on a wall in oil (paper Fig. 12): gap and velocity";
-    f.xlabel = "t [s]";
-    f.ylabel = "h [cm]";
-    f.ylabel2 = "V [cm/s]";
-    f.multiplot_two_rows = true;
-    f.size = "900,800";
-    f.key = "top right";
-    f.preamble = {"set datafile separator ','"};
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      const std::string idx = "index " + std::to_string(k), lab = "d/h = " + std::to_string(runs[k].per_d);
-      f.series.push_back({"sphere_wall_bounce.dat", "1:2", lab, "lines lw 2", idx});
-      f.panel_of.push_back(0);
-    }
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      const std::string idx = "index " + std::to_string(k), lab = "d/h = " + std::to_string(runs[k].per_d);
-      f.series.push_back({"sphere_wall_bounce.dat", "1:3", lab, "lines lw 2", idx});
-      f.panel_of.push_back(1);
-    }
-    res.figures.push_back(draw_figure(ctx, "sphere_wall_bounce.dat", dat, "sphere_wall_bounce.png", f,
-                                      "Gap h(t) and velocity V(t) of the sphere, as in the paper's Fig. 12."));
+    std::vector<const BounceRun*> rs;
+    for (const BounceRun& r : runs) rs.push_back(&r);
+    res.figures.push_back(draw_bounce_figure(ctx, "sphere_wall_bounce",
+                                             "Steel sphere bouncing on a wall in oil (paper Fig. 12): gap and velocity",
+                                             rs, "Gap h(t) and velocity V(t) of the sphere, as in the paper's Fig. 12."));
   }
   return res;
 }
@@ -231,27 +236,12 @@ CheckResult check_gondret(const CheckContext& ctx, const std::string& name, doub
                        "rho_p V d / (9 mu)"});
   res.items.push_back({"eps = V(t_c + 1 ms) / V(t_c-)", r.eps_1ms, NAN, NAN, Compare::report,
                        "the film is not resolved at this grid"});
-  if (!ctx.report_dir.empty()) {
-    std::string dat = "# bouncekit verify cfd-" + name + ": t [s], h = gap [cm], V [cm/s]\n";
-    for (std::size_t k = 0; k < r.t.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.8g\n", r.t[k], r.h[k], r.v[k]);
-      dat += buf;
-    }
-    Figure f;
-    f.title = "Gondret et al. 2002, St " + fmt_g(st_ref) + ": gap and velocity of the bouncing sphere";
-    f.xlabel = "t [s]";
-    f.ylabel = "h [cm]";
-    f.ylabel2 = "V [cm/s]";
-    f.multiplot_two_rows = true;
-    f.size = "900,800";
-    f.key = "top right";
-    f.preamble = {"set datafile separator ','"};
-    f.series.push_back({name + ".dat", "1:2", "CFD, d/h = " + std::to_string(per_d), "lines lw 2", ""});
-    f.series.push_back({name + ".dat", "1:3", "CFD, d/h = " + std::to_string(per_d), "lines lw 2", ""});
-    f.panel_of = {0, 1};
-    res.figures.push_back(draw_figure(ctx, name + ".dat", dat, name + ".png", f,
-                                      "Trajectory h(t) and velocity V(t) through the rebounds (Gondret et al. 2002 setup)."));
-  }
+  if (!ctx.report_dir.empty())
+    res.figures.push_back(draw_bounce_figure(ctx, name,
+                                             "Gondret et al. 2002, St " + fmt_g(st_ref) +
+                                                 ": gap and velocity of the bouncing sphere",
+                                             {&r}, "Trajectory h(t) and velocity V(t) through the rebounds (Gondret et "
+                                                   "al. 2002 setup)."));
   return res;
 }
 

@@ -198,6 +198,8 @@ class ParticleSystem {
                Eigen::Vector3d& b) const;
   // §4: the rows of the active contacts (target: the jump's w or 0).
   std::vector<ContactRow> contact_rows(bool velocities) const;
+  // (U1, U2, omega) of every particle with the active contacts' constraint applied.
+  std::vector<Eigen::Vector3d> contact_velocities() const;
   void constrain_contact_velocities();
   double update_rigidity_force(const Grid& g, const MomentumResult& mr, const Material& m, double u_ref, FlowState& s);
   // Contact bookkeeping at the end of a step (time t, step dt).
