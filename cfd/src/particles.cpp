@@ -55,6 +55,7 @@ ParticleSystem::ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, 
   qu_.resize(p_.size());
   qv_.resize(p_.size());
   for (std::size_t k = 0; k < p_.size(); ++k) compute_cover(g, k);
+  drain_films(g);
   refresh_cell_fraction(g);
   double r_min = std::numeric_limits<double>::infinity();
   for (const ParticleState& q : p_) r_min = std::min(r_min, q.spec.radius);
@@ -81,6 +82,7 @@ void ParticleSystem::restore(const Grid& g, const std::vector<ParticleState>& st
     p_[k].spec = spec;
     compute_cover(g, k);
   }
+  drain_films(g);
   refresh_cell_fraction(g);
 }
 
@@ -126,6 +128,37 @@ void ParticleSystem::compute_cover(const Grid& g, std::size_t k) {
         const bool layer = (drain_w && i == 0) || (drain_e && i == nx - 1);
         if (e.phi >= set_.min_fraction && !layer) c.v.push_back(e);
       }
+}
+
+// With collisions, the film between two particles closer than a cell is
+// drained as a wall's first layer is (compute_cover): the faces near both
+// surfaces (within a cell of each) that carry the velocity along the film,
+// i.e. across the line of centres, are not forced by either particle.
+void ParticleSystem::drain_films(const Grid& g) {
+  if (!col_.enabled || p_.size() < 2) return;
+  for (std::size_t a = 0; a < p_.size(); ++a)
+    for (std::size_t b = 0; b < p_.size(); ++b) {
+      if (a == b) continue;
+      const ParticleState& A = p_[a];
+      const ParticleState& B = p_[b];
+      const double d1 = B.c1 - A.c1, d2 = B.c2 - A.c2, d = std::hypot(d1, d2);
+      const double n1 = d1 / d, n2 = d2 / d;
+      auto near_both = [&](const Entry& e, double h) {
+        const double ra = std::hypot(e.d1, e.d2) - A.spec.radius;
+        const double rb = std::hypot(e.d1 - d1, e.d2 - d2) - B.spec.radius;
+        return ra > -h && rb < h && ra < h && rb > -h;
+      };
+      if (d - A.spec.radius - B.spec.radius > std::min(A.spec.radius, B.spec.radius)) continue;  // far apart
+      // u-faces carry the velocity along axis 1: along the film when n is mostly along axis 2.
+      if (std::abs(n2) > std::sqrt(0.5))
+        std::erase_if(cover_[a].u, [&](const Entry& e) {
+          return near_both(e, std::max(g.x().centre_gap(e.i), g.y().width(e.j)));
+        });
+      if (std::abs(n1) > std::sqrt(0.5))
+        std::erase_if(cover_[a].v, [&](const Entry& e) {
+          return near_both(e, std::max(g.x().width(e.i), g.y().centre_gap(e.j)));
+        });
+    }
 }
 
 void ParticleSystem::refresh_cell_fraction(const Grid& g) {
@@ -174,6 +207,14 @@ void ParticleSystem::begin_step() {
   }
   u1_pos_ = u1_old_;
   u2_pos_ = u2_old_;
+  // A pair's normal is the line of centres at the start of each step (eqs 4.4-4.5: theta of this step).
+  for (Contact& c : contacts_)
+    if (c.active && !is_wall(c.b)) {
+      const double d1 = p_[std::size_t(c.b)].c1 - p_[std::size_t(c.a)].c1;
+      const double d2 = p_[std::size_t(c.b)].c2 - p_[std::size_t(c.a)].c2, d = std::hypot(d1, d2);
+      c.n1 = d1 / d;
+      c.n2 = d2 / d;
+    }
   gap0_.clear();
   if (col_.enabled)
     for (const Approach& a : approaches()) gap0_.push_back(a.gap);
@@ -476,6 +517,7 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
   }
   for (std::size_t k = 0; k < p_.size(); ++k)
     if (p_[k].spec.moves) compute_cover(g, k);
+  drain_films(g);
   refresh_cell_fraction(g);
 }
 

@@ -212,6 +212,7 @@ class ParticleSystem {
   };
   std::vector<Approach> approaches() const;
   bool in_contact(int a, int b) const;
+  void drain_films(const Grid& g);
   void refresh_cell_fraction(const Grid& g);
   // Eq 3.7's fit of the face values a(i, j) (x-faces), b(i, j) (y-faces), divided by `scale` face-wise if given.
   // Weights phi dV (eq 3.7), or rho dV of the whole face (by_density: the zero-sum projection of an increment).
