@@ -161,15 +161,24 @@ std::vector<CheckResult> run_checks(const std::vector<std::string>& names, const
   std::vector<std::exception_ptr> failed(selected.size());
   auto run_one = [&](std::size_t k, const CheckContext& c_ctx) {
     const auto t0 = std::chrono::steady_clock::now();
+    CheckResult r;
     try {
-      CheckResult r = selected[k]->run(c_ctx);
-      r.name = selected[k]->name;
-      r.title = selected[k]->title;
-      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      out[k] = std::move(r);
+      r = selected[k]->run(c_ctx);
+    } catch (const NumericalError& e) {
+      // A run that failed numerically is this check's failure, not the
+      // others': it is reported as FAIL with the message, and the remaining
+      // checks and their results are kept (a full report lost an hour of
+      // finished checks to one steady solve that did not converge).
+      r = CheckResult{};
+      r.items.push_back({"completed without a numerical failure", 0, 1, 0, Compare::abs, e.what()});
+      r.notes.push_back(std::string("numerical failure: ") + e.what());
     } catch (...) {
-      failed[k] = std::current_exception();
+      failed[k] = std::current_exception();  // bad input or a bug: rethrown once every check has ended
     }
+    r.name = selected[k]->name;
+    r.title = selected[k]->title;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out[k] = std::move(r);
   };
   const std::size_t workers = std::min<std::size_t>(std::max(1, ctx.jobs), selected.size());
   if (workers <= 1) {
