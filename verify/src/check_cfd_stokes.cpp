@@ -244,7 +244,12 @@ CheckResult check_cfd_sphere_wall_drag(const CheckContext& ctx) {
     c.grid = wall_grid(gap, h1);
     const Solve s1 = solve_steady(c, h1);
     c.grid = wall_grid(gap, h2);
+    // The march slows as h falls: at h = 0.02 a (--full) 2000 steps left the
+    // rate at 3.4e-6 > tol 1e-6 (measured); allow 4x as many there.
+    const long quick_steps = c.max_steps;
+    if (h2 < 0.04 - 1e-12) c.max_steps = 4 * quick_steps;
     const Solve s2 = solve_steady(c, h2);
+    c.max_steps = quick_steps;
     const double lb = reduced::brenner(gap / a).lambda;
     const double rich = richardson(s1.ratio, s2.ratio);
     res.notes.push_back("gap " + fmt_g(gap) + " a: " + row(s1, lb));
