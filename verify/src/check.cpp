@@ -153,6 +153,10 @@ std::vector<CheckResult> run_checks(const std::vector<std::string>& names, const
       selected.push_back(found);
     }
   }
+  return run_checks(selected, ctx);
+}
+
+std::vector<CheckResult> run_checks(const std::vector<const Check*>& selected, const CheckContext& ctx) {
   // Each check is serial inside (its sweeps use ctx.jobs threads when run
   // alone); several checks run side by side on ctx.jobs workers, the
   // costliest first, so the longest check starts at once and the others fill

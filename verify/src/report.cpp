@@ -141,7 +141,7 @@ bool write_report(const ReportOptions& o) {
   ctx.data_dir = default_data_dir();
   ctx.jobs = o.jobs;
   ctx.full = o.full;
-  const std::vector<CheckResult> results = run_checks({}, ctx);
+  const std::vector<CheckResult> results = run_checks(std::vector<std::string>{}, ctx);
 
   std::vector<Section> secs;
   Section overview{"Summary", "", {"check", "what", "verdict", "time [s]"}, {}, {}, {}};

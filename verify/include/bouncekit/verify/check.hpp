@@ -80,6 +80,10 @@ std::filesystem::path default_data_dir();  // $BOUNCEKIT_DATA or the source tree
 
 // Runs the named checks ("all" or empty: every one); unknown names -> InputError listing the known ones.
 std::vector<CheckResult> run_checks(const std::vector<std::string>& names, const CheckContext& ctx);
+// Runs the given checks on ctx.jobs workers, results in their order. A check
+// whose run throws NumericalError gets one FAIL item naming it (the others
+// are kept); any other exception is rethrown once every check has ended.
+std::vector<CheckResult> run_checks(const std::vector<const Check*>& checks, const CheckContext& ctx);
 
 // The individual checks (one file each).
 CheckResult check_brenner(const CheckContext&);

@@ -1,0 +1,62 @@
+// verify's run_checks (verify/src/check.cpp): checks run side by side keep
+// their order, and a numerical failure in one check is that check's FAIL,
+// not the loss of the others' results (a full report once lost an hour of
+// finished checks to one steady solve that did not converge).
+#define BOOST_TEST_MODULE verify_run_checks
+#include <boost/test/unit_test.hpp>
+#include <stdexcept>
+
+#include "bouncekit/error.hpp"
+#include "bouncekit/verify/check.hpp"
+
+using namespace bouncekit;
+using namespace bouncekit::verify;
+
+namespace {
+Check passing(const std::string& name, double value, double cost) {
+  Check c{name, "passes", [value](const CheckContext&) {
+            CheckResult r;
+            r.items.push_back({"value", value, value, 0.0, Compare::abs, "exact"});
+            return r;
+          }};
+  c.cost_s = cost;
+  return c;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(numerical_failure_is_a_fail_and_the_rest_is_kept) {
+  for (int jobs : {1, 2}) {
+    const Check a = passing("a", 1.0, 1.0);
+    const Check broken{"broken", "throws", [](const CheckContext&) -> CheckResult {
+                         throw NumericalError("step 7 at t = 0.5: no steady state");
+                       }};
+    const Check c = passing("c", 3.0, 9.0);  // costliest: started first on two workers
+    CheckContext ctx;
+    ctx.jobs = jobs;
+    const auto r = run_checks(std::vector<const Check*>{&a, &broken, &c}, ctx);
+    BOOST_REQUIRE(r.size() == 3u);
+    BOOST_TEST(r[0].name == "a");
+    BOOST_TEST(r[0].pass());
+    BOOST_TEST(r[1].name == "broken");
+    BOOST_TEST(!r[1].pass());
+    BOOST_REQUIRE(!r[1].items.empty());
+    BOOST_TEST(r[1].items[0].note.find("no steady state") != std::string::npos);
+    BOOST_TEST(r[2].name == "c");
+    BOOST_TEST(r[2].items.at(0).measured == 3.0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(other_exceptions_are_rethrown_after_the_rest) {
+  bool ran = false;
+  const Check bug{"bug", "throws", [](const CheckContext&) -> CheckResult { throw std::logic_error("a bug"); }};
+  const Check other{"other", "records that it ran", [&ran](const CheckContext&) {
+                      ran = true;
+                      CheckResult r;
+                      r.items.push_back({"value", 1, 1, 0, Compare::abs, ""});
+                      return r;
+                    }};
+  CheckContext ctx;
+  ctx.jobs = 2;
+  BOOST_CHECK_THROW(run_checks(std::vector<const Check*>{&bug, &other}, ctx), std::logic_error);
+  BOOST_TEST(ran);
+}
