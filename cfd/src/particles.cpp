@@ -414,7 +414,7 @@ void ParticleSystem::carry_force(const Grid& g, FlowState& s) const {
     for (const Entry& e : c.v) fy(e.i, e.j) = s.fy(e.i, e.j);
     // In contact the carried force includes the contact force: it stays (the
     // next step's iterations balance it again).
-    if (p_[k].spec.motion != Motion::free || in_contact(int(k), 0x7fffffff)) continue;
+    if (p_[k].spec.motion != Motion::free || in_any_contact(int(k))) continue;
     // F = rho_P phi g on the cover; fit g like a velocity and subtract the rigid part.
     XFaceField gx(g);
     YFaceField gy(g);
@@ -528,11 +528,14 @@ bool ParticleSystem::tight_iteration() const {
 }
 
 bool ParticleSystem::in_contact(int a, int b) const {
-  // b = 0x7fffffff: in contact with anything.
   for (const Contact& c : contacts_)
-    if (c.active && ((c.a == a && (c.b == b || b == 0x7fffffff)) || (c.b == a && b == 0x7fffffff) ||
-                     (!is_wall(b) && c.a == b && c.b == a)))
-      return true;
+    if (c.active && ((c.a == a && c.b == b) || (!is_wall(b) && c.a == b && c.b == a))) return true;
+  return false;
+}
+
+bool ParticleSystem::in_any_contact(int k) const {
+  for (const Contact& c : contacts_)
+    if (c.active && (c.a == k || c.b == k)) return true;
   return false;
 }
 

@@ -211,7 +211,8 @@ class ParticleSystem {
     double gap, w, acc;  // gap, relative normal velocity n.(U_b - U_a), its rate
   };
   std::vector<Approach> approaches() const;
-  bool in_contact(int a, int b) const;
+  bool in_contact(int a, int b) const;  // a with body b (a wall when b < 0)
+  bool in_any_contact(int k) const;
   void drain_films(const Grid& g);
   void refresh_cell_fraction(const Grid& g);
   // Eq 3.7's fit of the face values a(i, j) (x-faces), b(i, j) (y-faces), divided by `scale` face-wise if given.
