@@ -1,5 +1,6 @@
 #include "case_text.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -52,6 +53,14 @@ std::map<std::string, std::vector<double>> read_csv_columns(const std::filesyste
     }
   }
   return out;
+}
+
+double interpolate_linear(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  const auto it = std::lower_bound(x.begin(), x.end(), at);
+  if (it == x.end()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t k = std::size_t(it - x.begin());
+  if (k == 0) return at == x[0] ? y[0] : std::numeric_limits<double>::quiet_NaN();
+  return y[k - 1] + (at - x[k - 1]) / (x[k] - x[k - 1]) * (y[k] - y[k - 1]);
 }
 
 }  // namespace bouncekit::verify

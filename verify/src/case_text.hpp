@@ -15,5 +15,7 @@ void replace_once(std::string& text, const std::string& from, const std::string&
                   const std::filesystem::path& file);
 // A CSV with '#' comment lines and a header row: each column by name.
 std::map<std::string, std::vector<double>> read_csv_columns(const std::filesystem::path& csv);
+// y(at) by linear interpolation in increasing x; NaN outside [x.front(), x.back()].
+double interpolate_linear(const std::vector<double>& x, const std::vector<double>& y, double at);
 
 }  // namespace bouncekit::verify

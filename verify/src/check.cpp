@@ -114,6 +114,8 @@ const std::vector<Check>& all_checks() {
        check_cfd_gondret_st27},
       {"cfd-gondret-st152", "Gondret et al. 2002 bouncing sphere, St 152: trajectory through the rebounds (§4)",
        check_cfd_gondret_st152},
+      {"cfd-dkt-uhlmann", "Two discs drafting, kissing and tumbling in a closed box against Uhlmann 2005, Fig. 6 (§4, §5.2)",
+       check_cfd_dkt_uhlmann},
     };
     // Quick-mode seconds on one core, measured in the report of a fresh clone
     // (2026-12-15, ctest -j2): the order of run_checks on several workers.
@@ -121,7 +123,8 @@ const std::vector<Check>& all_checks() {
         {"cfd-settling-cylinder", 265}, {"cfd-sphere-wall-drag", 92}, {"cfd-feng-sedimentation", 71},
         {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
         {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3},
-        {"cfd-sphere-wall-bounce", 38}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9}};
+        {"cfd-sphere-wall-bounce", 38}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9},
+        {"cfd-dkt-uhlmann", 92}};
     for (Check& c : v)
       for (const auto& [name, s] : cost)
         if (c.name == name) c.cost_s = s;

@@ -51,13 +51,6 @@ struct BounceRun {
   std::vector<double> t, h, v;
 };
 
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-  const auto it = std::lower_bound(x.begin(), x.end(), at);
-  if (it == x.begin() || it == x.end()) return NAN;
-  const std::size_t k = std::size_t(it - x.begin());
-  return y[k - 1] + (at - x[k - 1]) / (x[k] - x[k - 1]) * (y[k] - y[k - 1]);
-}
-
 // Runs verify/cases/<name>.toml with its grid refined from the file's d/h =
 // per_d0 (smallest cell `fine0`, step dt0) to per_d (dt scaled with h).
 BounceRun run_bounce(const std::string& name, double fine0, const std::string& dt0, int per_d0, int per_d,
@@ -104,7 +97,7 @@ BounceRun run_bounce(const std::string& name, double fine0, const std::string& d
     r.gap_c = cs.at("gap_start")[0];
     r.v_c = -cs.at("w_pre")[0];  // the wall is below: w = n.(0 - U), n = -z
     r.w_jump = cs.at("w_jump")[0];
-    r.eps_1ms = interpolate(r.t, r.v, r.t_c + 1e-3) / r.v_c;
+    r.eps_1ms = interpolate_linear(r.t, r.v, r.t_c + 1e-3) / r.v_c;
   }
   for (std::size_t k = 0; k < r.t.size() && !(r.t[k] > r.t_c); ++k) r.v_max = std::max(r.v_max, -r.v[k]);
   for (std::size_t k = 0; k < r.t.size(); ++k)

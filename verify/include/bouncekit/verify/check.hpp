@@ -112,5 +112,6 @@ CheckResult check_cfd_feng_sedimentation(const CheckContext&);
 CheckResult check_cfd_sphere_wall_bounce(const CheckContext&);
 CheckResult check_cfd_gondret_st27(const CheckContext&);
 CheckResult check_cfd_gondret_st152(const CheckContext&);
+CheckResult check_cfd_dkt_uhlmann(const CheckContext&);
 
 }  // namespace bouncekit::verify
