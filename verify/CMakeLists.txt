@@ -20,6 +20,7 @@ add_library(bouncekit_verify
   src/check_cfd_feng.cpp
   src/check_cfd_bounce.cpp
   src/check_cfd_dkt.cpp
+  src/check_cfd_singh.cpp
   src/case_text.cpp
   src/figures.cpp
   src/report.cpp)

@@ -1,10 +1,14 @@
 #include "case_text.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/cfd/case.hpp"
+#include "bouncekit/cfd/run.hpp"
 #include "bouncekit/error.hpp"
 
 namespace bouncekit::verify {
@@ -61,6 +65,22 @@ double interpolate_linear(const std::vector<double>& x, const std::vector<double
   const std::size_t k = std::size_t(it - x.begin());
   if (k == 0) return at == x[0] ? y[0] : std::numeric_limits<double>::quiet_NaN();
   return y[k - 1] + (at - x[k - 1]) / (x[k] - x[k - 1]) * (y[k] - y[k - 1]);
+}
+
+double run_case_variant(const std::filesystem::path& file, const CaseVariant& v, const std::filesystem::path& dir) {
+  std::string text = read_text_file(file);
+  for (const auto& [from, to] : v.replace) replace_once(text, from, to, file);
+  ensure_directory(dir);
+  write_file_atomic(dir / "case.toml", text);
+  cfd::CfdCase c = cfd::load_case(dir / "case.toml");
+  if (!std::isnan(v.t_end)) c.t_end = v.t_end;
+  cfd::RunOptions opt;
+  opt.out = dir / "run";
+  opt.quiet = true;
+  std::filesystem::remove_all(opt.out);
+  const auto t0 = std::chrono::steady_clock::now();
+  cfd::run_case(c, opt);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace bouncekit::verify

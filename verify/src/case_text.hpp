@@ -1,9 +1,11 @@
 #pragma once
 // Helpers of the checks that run a case file with a few lines changed (a
 // quicker grid, another parameter) and read its CSV outputs back.
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bouncekit::verify {
@@ -15,6 +17,15 @@ void replace_once(std::string& text, const std::string& from, const std::string&
                   const std::filesystem::path& file);
 // A CSV with '#' comment lines and a header row: each column by name.
 std::map<std::string, std::vector<double>> read_csv_columns(const std::filesystem::path& csv);
+// Runs `file` (a case file) with each replacement's first string replaced
+// once by its second, written as dir/case.toml; t_end overrides the file's
+// unless NaN. The outputs go to dir/run (emptied first); returns the wall time [s].
+struct CaseVariant {
+  std::vector<std::pair<std::string, std::string>> replace;
+  double t_end = NAN;
+};
+double run_case_variant(const std::filesystem::path& file, const CaseVariant& v, const std::filesystem::path& dir);
+
 // y(at) by linear interpolation in increasing x; NaN outside [x.front(), x.back()].
 double interpolate_linear(const std::vector<double>& x, const std::vector<double>& y, double at);
 

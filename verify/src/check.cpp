@@ -116,6 +116,8 @@ const std::vector<Check>& all_checks() {
        check_cfd_gondret_st152},
       {"cfd-dkt-uhlmann", "Two discs drafting, kissing and tumbling in a closed box against Uhlmann 2005, Fig. 6 (§4, §5.2)",
        check_cfd_dkt_uhlmann},
+      {"cfd-singh2003", "Two discs settling at Re ~ 10 (Singh et al. 2003 setup): Re_max, the contact, no rebound (§4, §5.2)",
+       check_cfd_singh2003},
     };
     // Quick-mode seconds on one core, measured in the report of a fresh clone
     // (2026-12-15, ctest -j2): the order of run_checks on several workers.
@@ -124,7 +126,7 @@ const std::vector<Check>& all_checks() {
         {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
         {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3},
         {"cfd-sphere-wall-bounce", 38}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9},
-        {"cfd-dkt-uhlmann", 92}};
+        {"cfd-dkt-uhlmann", 92},       {"cfd-singh2003", 50}};
     for (Check& c : v)
       for (const auto& [name, s] : cost)
         if (c.name == name) c.cost_s = s;

@@ -25,15 +25,12 @@
 // 1.7% (trailing), velocities within 1.7% and 3.4% of the peak; the kiss at
 // t = 0.177 s; peak speeds 19.69 (trailing) and 15.88 (leading, before the kiss).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "bouncekit/atomic_file.hpp"
 #include "bouncekit/cfd/case.hpp"
-#include "bouncekit/cfd/run.hpp"
 #include "bouncekit/format.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/verify/check.hpp"
@@ -58,32 +55,22 @@ struct DktRun {
 // The case file with its band's cell (0.01 cm) scaled to d / per_d, and the step dt.
 DktRun run_dkt(double per_d, double step, double t_end, const fs::path& dir) {
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "dkt-uhlmann.toml";
-  std::string text = read_text_file(file);
-  const double f = 25.0 / per_d;
   char fine[64], dt[64];
-  std::snprintf(fine, sizeof fine, "fine = %.10g,", 0.01 * f);
+  std::snprintf(fine, sizeof fine, "fine = %.10g,", 0.01 * 25.0 / per_d);
   std::snprintf(dt, sizeof dt, "\ndt = %.10g\n", step);
-  replace_once(text, "fine = 0.01,", fine, file);  // x
-  replace_once(text, "fine = 0.01,", fine, file);  // y
-  replace_once(text, "\ndt = 5e-4\n", dt, file);
-  ensure_directory(dir);
-  write_file_atomic(dir / "case.toml", text);
-  cfd::CfdCase c = cfd::load_case(dir / "case.toml");
-  c.t_end = t_end;
-  cfd::RunOptions opt;
-  opt.out = dir / "run";
-  opt.quiet = true;
-  fs::remove_all(opt.out);
-  const auto t0 = std::chrono::steady_clock::now();
-  cfd::run_case(c, opt);
+  // x, then y: the band's cell on both axes
+  const CaseVariant variant{{{"fine = 0.01,", fine}, {"fine = 0.01,", fine}, {"\ndt = 5e-4\n", dt}}, t_end};
+  const double seconds = run_case_variant(file, variant, dir);
+  const cfd::CfdCase c = cfd::load_case(dir / "case.toml");
+  const fs::path out = dir / "run";
   DktRun r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = seconds;
   r.per_d = per_d;
   r.dt = *c.dt;
   r.h_min = c.simple.collision.h_min;
   const auto& p = c.particles.at(0);
   r.weight = (p.density - c.density) * M_PI * p.radius * p.radius * std::abs(c.gravity2);
-  auto ts = read_csv_columns(opt.out / "timeseries.csv");
+  auto ts = read_csv_columns(out / "timeseries.csv");
   r.t = ts.at("t");
   for (double y : ts.at("p1_y")) r.s1.push_back(kTopWall - y);
   for (double y : ts.at("p2_y")) r.s2.push_back(kTopWall - y);
@@ -92,7 +79,7 @@ DktRun run_dkt(double per_d, double step, double t_end, const fs::path& dir) {
   r.N = ts.at("p1_N");
   const auto& gap = ts.at("p1_gap");
   r.min_gap = *std::min_element(gap.begin(), gap.end());
-  auto cs = read_csv_columns(opt.out / "contacts.csv");
+  auto cs = read_csv_columns(out / "contacts.csv");
   r.contacts = cs["t_start"].size();
   if (r.contacts > 0) r.t_kiss = cs.at("t_start")[0];
   return r;

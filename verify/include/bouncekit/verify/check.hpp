@@ -113,5 +113,6 @@ CheckResult check_cfd_sphere_wall_bounce(const CheckContext&);
 CheckResult check_cfd_gondret_st27(const CheckContext&);
 CheckResult check_cfd_gondret_st152(const CheckContext&);
 CheckResult check_cfd_dkt_uhlmann(const CheckContext&);
+CheckResult check_cfd_singh2003(const CheckContext&);
 
 }  // namespace bouncekit::verify
