@@ -24,7 +24,8 @@ double cfl_time_step(const Grid& g, const FlowState& s, double cfl, double dt_ma
 }
 
 SteadyReport march_to_steady(SimpleSolver& solver, FlowState& s, const SteadySettings& set,
-                             const std::function<void(const StepReport&, const FlowState&)>& on_step) {
+                             const std::function<void(const StepReport&, const FlowState&)>& on_step,
+                             const std::function<bool(const FlowState&)>& settled) {
   set.validate();
   SteadyReport r;
   r.seconds_factor = solver.seconds_factor();
@@ -50,6 +51,10 @@ SteadyReport march_to_steady(SimpleSolver& solver, FlowState& s, const SteadySet
     if (on_step) on_step(sr, s);
     if (r.steps > 1 && r.rate < set.tol) {
       r.converged = true;
+      break;
+    }
+    if (settled && settled(s)) {
+      r.converged = r.settled = true;
       break;
     }
   }

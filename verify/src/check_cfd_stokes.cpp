@@ -72,7 +72,7 @@ struct Solve {
   double ratio = 0;    // F / (6 pi mu a U)
   long cells = 0, steps = 0, outer = 0, unconverged = 0;
   double seconds = 0;
-  bool converged = false;
+  bool converged = false, settled = false;  // settled: ended by the drag test, not the rate
 };
 
 // Marches the case to its steady state (fixed dt from the case file) and
@@ -88,7 +88,17 @@ Solve solve_steady(const CfdCase& c, double h) {
   st.tol = c.tol;
   st.max_steps = c.max_steps;
   st.max_time = c.t_end > 0 ? c.t_end : 1e9;
-  const SteadyReport r = march_to_steady(solver, s, st);
+  // The rate test max |du| / dt < tol stalls near 3e-6 on the a/h = 50 grids
+  // (--full: the contraction per step is ~0.9999) while the drag has settled:
+  // also stop once the drag moves by less than 1e-6 of itself over 100 steps,
+  // which at that contraction leaves a drift of ~1e-4 of it.
+  std::vector<double> drag;
+  auto settled = [&](const FlowState&) {
+    drag.push_back(solver.particles().particles().at(0).f1);
+    const std::size_t n = drag.size();
+    return n > 100 && std::abs(drag[n - 1] - drag[n - 101]) < 1e-6 * std::abs(drag[n - 1]);
+  };
+  const SteadyReport r = march_to_steady(solver, s, st, {}, settled);
   const ParticleState& p = solver.particles().particles().at(0);
   Solve out;
   out.h = h;
@@ -99,6 +109,7 @@ Solve solve_steady(const CfdCase& c, double h) {
   out.unconverged = r.unconverged_steps;
   out.seconds = r.seconds + r.seconds_factor;
   out.converged = r.converged;
+  out.settled = r.settled;
   if (!r.converged)
     throw NumericalError(c.file.string() + ": no steady state after " + std::to_string(r.steps) + " steps (rate " +
                          fmt_g(r.rate) + ")");
@@ -124,7 +135,7 @@ std::string row(const Solve& s, double ref) {
   std::snprintf(buf, sizeof buf, "a/h = %g: %ld cells, F/(6 pi mu a U) = %.5f (%.2f%% from theory), %ld steps, %ld outer "
                 "iterations (%ld steps at max_outer), %.3g s",
                 1.0 / s.h, s.cells, s.ratio, 100 * (s.ratio / ref - 1), s.steps, s.outer, s.unconverged, s.seconds);
-  return buf;
+  return std::string(buf) + (s.settled ? "; ended by the drag test" : "");
 }
 
 
@@ -246,10 +257,16 @@ CheckResult check_cfd_sphere_wall_drag(const CheckContext& ctx) {
     c.grid = wall_grid(gap, h2);
     // The march slows as h falls: at h = 0.02 a (--full) 2000 steps left the
     // rate at 3.4e-6 > tol 1e-6 (measured); allow 4x as many there.
+    // The step limit is max_steps and t_end / dt, whichever comes first: both scale.
     const long quick_steps = c.max_steps;
-    if (h2 < 0.04 - 1e-12) c.max_steps = 4 * quick_steps;
+    const double quick_t_end = c.t_end;
+    if (h2 < 0.04 - 1e-12) {
+      c.max_steps = 4 * quick_steps;
+      c.t_end = 4 * quick_t_end;
+    }
     const Solve s2 = solve_steady(c, h2);
     c.max_steps = quick_steps;
+    c.t_end = quick_t_end;
     const double lb = reduced::brenner(gap / a).lambda;
     const double rich = richardson(s1.ratio, s2.ratio);
     res.notes.push_back("gap " + fmt_g(gap) + " a: " + row(s1, lb));

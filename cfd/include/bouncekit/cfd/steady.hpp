@@ -28,11 +28,16 @@ struct SteadyReport {
   double max_continuity = 0;  // largest end-of-step continuity residual over the run
   double seconds = 0, seconds_momentum = 0, seconds_pressure = 0, seconds_factor = 0;
   long unconverged_steps = 0; // steps that hit max_outer
+  bool settled = false;       // ended by the caller's `settled` test, not by the rate
 };
 
 double cfl_time_step(const Grid& g, const FlowState& s, double cfl, double dt_max);
 
+// `settled` (optional), asked after every step: true ends the march as
+// converged (report.settled), for a caller whose quantity of interest has
+// stopped changing while the rate test still stalls.
 SteadyReport march_to_steady(SimpleSolver& solver, FlowState& s, const SteadySettings& set,
-                             const std::function<void(const StepReport&, const FlowState&)>& on_step = {});
+                             const std::function<void(const StepReport&, const FlowState&)>& on_step = {},
+                             const std::function<bool(const FlowState&)>& settled = {});
 
 }  // namespace bouncekit::cfd
