@@ -94,8 +94,8 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # --- validation: every verify check is also a ctest test ----------------------
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
-# Open checks (written, not passing yet; see verify/src/check.cpp) would not be
-# listed; there are none.
+# Open checks (written, not passing yet; see verify/src/check.cpp) are not
+# listed: cfd-dkt-glowinski (Re_max 5.0% above the paper's).
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
               infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
               cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-cylinder-re20 cfd-cylinder-re40 cfd-stokes-tube

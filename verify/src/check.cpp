@@ -118,6 +118,12 @@ const std::vector<Check>& all_checks() {
        check_cfd_dkt_uhlmann},
       {"cfd-singh2003", "Two discs settling at Re ~ 10 (Singh et al. 2003 setup): Re_max, the contact, no rebound (§4, §5.2)",
        check_cfd_singh2003},
+      {"cfd-dkt-glowinski", "Two discs drafting, kissing and tumbling on a moving domain: Re_max 470, impact St 18, the contact (§4, §5.2, Figs. 4-8)",
+       check_cfd_dkt_glowinski,
+       "Re_max is 493.5 against the paper's 470 (+5.0%, the tolerance 5%): the trailing disc's drafting peak "
+       "19.74 cm/s just before the kiss (the leading disc's peak is Re 466). The same solver is +2% on Uhlmann's "
+       "peak in cfd-dkt-uhlmann, and the two references differ by 2.6%; the impact St (17.7 against ~18) and the "
+       "contact pass. Not yet resolved: the reading of the paper's Re and the grid (finer grids raise Re_max)."},
     };
     // Quick-mode seconds on one core, measured in the report of a fresh clone
     // (2026-12-15, ctest -j2): the order of run_checks on several workers.
@@ -126,7 +132,8 @@ const std::vector<Check>& all_checks() {
         {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
         {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3},
         {"cfd-sphere-wall-bounce", 38}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9},
-        {"cfd-dkt-uhlmann", 92},       {"cfd-singh2003", 50}};
+        {"cfd-dkt-uhlmann", 92},       {"cfd-singh2003", 50},
+        {"cfd-dkt-glowinski", 60}};
     for (Check& c : v)
       for (const auto& [name, s] : cost)
         if (c.name == name) c.cost_s = s;

@@ -35,7 +35,7 @@
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/verify/check.hpp"
 #include "bouncekit/verify/reference_data.hpp"
-#include "case_text.hpp"
+#include "pair_run.hpp"
 
 namespace bouncekit::verify {
 namespace {
@@ -168,27 +168,6 @@ FigureRef draw_dkt_figure(const CheckContext& ctx, const std::vector<const DktRu
                      "window ends at t = " + fmt_g(kWindow) + " s.");
 }
 
-// N(t) on the trailing disc, as in the paper's Fig. 8 (its Glowinski variant).
-FigureRef draw_normal_force_figure(const CheckContext& ctx, const DktRun& r) {
-  std::string dat = "# bouncekit verify cfd-dkt-uhlmann: t [s], N [dyn] (eq 4.6), d/h = " + fmt_g(r.per_d) +
-                    ", dt " + fmt_g(r.dt) + "\n";
-  char buf[80];
-  for (std::size_t k = 0; k < r.t.size(); ++k) {
-    std::snprintf(buf, sizeof buf, "%.8g,%.8g\n", r.t[k], std::isnan(r.N[k]) ? 0.0 : r.N[k]);
-    dat += buf;
-  }
-  Figure f;
-  f.title = "Drafting, kissing and tumbling: the normal contact force between the discs";
-  f.xlabel = "t [s]";
-  f.ylabel = "N [dyn]";
-  f.key = "top right";
-  f.preamble = {"set datafile separator ','"};
-  f.series.push_back({"cfd_dkt_uhlmann_N.dat", "1:2", "CFD, d/h = " + fmt_g(r.per_d), "lines lw 2", ""});
-  return draw_figure(ctx, "cfd_dkt_uhlmann_N.dat", dat, "cfd_dkt_uhlmann_N.png", f,
-                     "The normal force N (eq 4.6, from the sums of the rigidity force) during the kiss, as in the "
-                     "paper's Fig. 8; a disc's buoyant weight is " + fmt_g(r.weight) + " dyn.");
-}
-
 }  // namespace
 
 CheckResult check_cfd_dkt_uhlmann(const CheckContext& ctx) {
@@ -251,7 +230,9 @@ CheckResult check_cfd_dkt_uhlmann(const CheckContext& ctx) {
     std::vector<const DktRun*> rs;
     for (const DktRun& g : runs) rs.push_back(&g);
     res.figures.push_back(draw_dkt_figure(ctx, rs, refs));
-    res.figures.push_back(draw_normal_force_figure(ctx, r));
+    res.figures.push_back(draw_normal_force_figure(ctx, "cfd_dkt_uhlmann_N",
+                                                   "Drafting, kissing and tumbling: the normal force between the discs",
+                                                   r.t, r.N, r.weight, "d/h = " + fmt_g(r.per_d)));
   }
   return res;
 }

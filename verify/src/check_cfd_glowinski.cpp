@@ -1,0 +1,112 @@
+// Check `cfd-dkt-glowinski` (issue 4, case a; the paper's section 5.2,
+// Figs. 4-8, after Glowinski et al. 1999): two discs (d = 0.25 cm,
+// rho_p/rho_f = 1.5, mu = 0.01) released on the centreline of a 2 cm channel
+// at y = 1.5 and 2.0 of a 5 cm domain that follows the leading disc; the
+// trailing one drafts, kisses (contact of section 4, h_min = 0.01% d,
+// e_dc = 0) and the pair tumbles. verify/cases/dkt-glowinski.toml: the
+// paper's h = 0.01 cm on the band the discs occupy, dt 0.001.
+// Checked:
+//   - Re_max = rho_f |v|max d / mu against the paper's 470: 5%, the reading
+//     of a printed value (as for cfd-sphere-wall-bounce);
+//   - the impact St = rho_p w d / (9 mu), w the approach speed at the contact,
+//     against the paper's "about 18": 10% (a value given as "about");
+//   - the contact: caught within 1% of h_min, never below 0.99 h_min.
+// Reported: the contact's start and end, the largest N over a disc's buoyant
+// weight; N(t) is drawn (the paper's Fig. 8).
+// --full adds, as the paper's Figs. 4, 5 and 7 do,
+//   - dt 0.0005, and h = 0.0066 with dt 0.00033: the velocities before the
+//     collision, max |v2 - v2(base)| / max |v2|, within 3% (the paper: the
+//     motion before the collision is independent of mesh and time step; 3%
+//     is about the width of its plotted symbols);
+//   - h_min = 2.6% d (Fig. 7): the contact starts earlier (checked), the
+//     motion after it is almost unchanged (reported).
+// Measured (quick, 60 s on a shared core): Re_max 493.5 (+5.0%: the trailing
+// disc's drafting peak, 19.74 cm/s at t = 0.167 s; the leading disc's largest
+// is Re 466 at t = 0.276 s, during the kiss), impact St 17.7, caught at 1.0056
+// h_min, contact from t = 0.175 s to 0.436 s, N_max 16 buoyant weights. The
+// check is open (check.cpp) while Re_max misses by that hair.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "bouncekit/format.hpp"
+#include "bouncekit/verify/check.hpp"
+#include "pair_run.hpp"
+
+namespace bouncekit::verify {
+
+CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
+  namespace fs = std::filesystem;
+  constexpr double kReRef = 470.0, kStRef = 18.0;
+  const fs::path base = ctx.report_dir.empty() ? fs::temp_directory_path() / "bouncekit-verify-dkt-glowinski"
+                                               : ctx.report_dir / "runs" / "cfd-dkt-glowinski";
+  const std::string name = "dkt-glowinski";
+  std::vector<PairRun> runs;
+  runs.push_back(run_pair(name, "h 0.01, dt 0.001", {{}, ctx.full ? 1.0 : 0.6}, base / "base"));
+  if (ctx.full) {
+    runs.push_back(run_pair(name, "h 0.01, dt 0.0005", {{{"\ndt = 0.001\n", "\ndt = 0.0005\n"}}, 0.3}, base / "dt"));
+    runs.push_back(run_pair(name, "h 0.0066, dt 0.00033",
+                            {{{"fine = 0.01,", "fine = 0.0066,"},
+                              {"fine = 0.01,", "fine = 0.0066,"},
+                              {"\ndt = 0.001\n", "\ndt = 0.00033\n"}},
+                             0.3},
+                            base / "mesh"));
+    runs.push_back(
+        run_pair(name, "h_min 2.6% d", {{{"\nh_min = 2.5e-5\n", "\nh_min = 0.0065\n"}}, 1.0}, base / "rough"));
+  }
+  const PairRun& r = runs.front();
+  CheckResult res;
+  res.run_dir = (base / "base" / "run").string();
+  res.summary = "Two discs (d = 0.25 cm, rho_p/rho_f = 1.5, mu = 0.01) settling from y = 1.5 and 2.0 on the "
+                "centreline of a 2 cm channel, moving domain 5 cm tall, contact at h_min = 0.01% d with e_dc = 0 "
+                "(paper §5.2, Glowinski et al. 1999).";
+  for (const PairRun& g : runs)
+    res.summary += " " + g.label + ": h = " + fmt_g(g.h) + " cm on the band, to t = " + fmt_g(g.t.back()) + " s, " +
+                   fmt_g(std::round(g.seconds * 10) / 10) + " s.";
+  res.items.push_back({"Re_max = rho_f |v|max d / mu", re_max(r), kReRef, 0.05, Compare::rel,
+                       "the paper's 470; 5%: the reading of a printed value"});
+  for (int k = 0; k < 2; ++k) {
+    double v = 0;
+    for (double x : k == 0 ? r.v1 : r.v2) v = std::max(v, std::abs(x));
+    res.items.push_back({std::string(k == 0 ? "leading" : "trailing") + " disc's Re_max", r.rho_f * v * r.d / r.mu,
+                         NAN, NAN, Compare::report, "which disc sets Re_max"});
+  }
+  res.items.push_back({"impact St = rho_p w d / (9 mu), w the approach speed at the contact", impact_stokes(r), kStRef,
+                       0.10, Compare::rel, "the paper's 'about 18'"});
+  res.items.push_back({"contact: |gap when caught - h_min| / h_min", std::abs(r.gap_c - r.h_min) / r.h_min, 0.01, 0,
+                       Compare::below, "the catch window: within 1% of h_min (issue 4)"});
+  res.items.push_back({"smallest gap / h_min", r.min_gap / r.h_min, 0.99, 0, Compare::above, "no overlap"});
+  res.items.push_back({"time of the contact [s]", r.t_c, NAN, NAN, Compare::report, ""});
+  res.items.push_back({"end of the contact (N <= 0) [s]", r.t_sep, NAN, NAN, Compare::report,
+                       "then the pair tumbles (chaotic: the paper, §5.2)"});
+  res.items.push_back({"largest N / buoyant weight of a disc", *std::max_element(r.N.begin(), r.N.end()) / r.weight,
+                       NAN, NAN, Compare::report, "eq 4.6; the paper's Fig. 8"});
+  if (ctx.full) {
+    const PairRun &dt = runs[1], &mesh = runs[2], &rough = runs[3];
+    res.items.push_back({"before the contact: max |v2(dt 0.0005) - v2| / max |v2|",
+                         velocity_change_before_contact(dt, r), 0.03, 0, Compare::below,
+                         "time-step independence before the collision (the paper's Fig. 4)"});
+    res.items.push_back({"before the contact: max |v2(h 0.0066) - v2| / max |v2|",
+                         velocity_change_before_contact(mesh, r), 0.03, 0, Compare::below,
+                         "mesh independence before the collision (the paper's Fig. 5)"});
+    res.items.push_back({"contact time with h_min 2.6% d minus the base's [s]", rough.t_c - r.t_c, 0, 0,
+                         Compare::below, "the paper's Fig. 7: the rougher discs touch earlier"});
+    res.items.push_back({"time of the contact, dt 0.0005 [s]", dt.t_c, NAN, NAN, Compare::report, ""});
+    res.items.push_back({"time of the contact, h 0.0066 [s]", mesh.t_c, NAN, NAN, Compare::report, ""});
+  }
+  if (!ctx.report_dir.empty()) {
+    std::vector<const PairRun*> rs;
+    for (const PairRun& g : runs) rs.push_back(&g);
+    res.figures.push_back(draw_pair_velocity_figure(
+        ctx, "cfd_dkt_glowinski", "Drafting, kissing and tumbling on a moving domain (paper Figs. 4-7)", rs,
+        "Vertical (top) and horizontal (bottom) velocities of the two discs: the base run, and in --full the time "
+        "step, mesh and roughness variants."));
+    res.figures.push_back(draw_normal_force_figure(ctx, "cfd_dkt_glowinski_N",
+                                                   "Drafting, kissing and tumbling: the normal force on the discs", r.t,
+                                                   r.N, r.weight, r.label));
+  }
+  return res;
+}
+
+}  // namespace bouncekit::verify

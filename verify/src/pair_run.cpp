@@ -1,0 +1,134 @@
+#include "pair_run.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <numbers>
+
+#include "bouncekit/cfd/case.hpp"
+#include "bouncekit/gnuplot.hpp"
+
+namespace bouncekit::verify {
+
+PairRun run_pair(const std::string& name, const std::string& label, const CaseVariant& variant,
+                 const std::filesystem::path& dir) {
+  PairRun r;
+  r.label = label;
+  r.seconds = run_case_variant(std::filesystem::path(BOUNCEKIT_CASES_DIR) / (name + ".toml"), variant, dir);
+  const cfd::CfdCase c = cfd::load_case(dir / "case.toml");
+  const auto& p = c.particles.at(0);
+  r.h = c.grid.x().min_width();
+  r.dt = *c.dt;
+  r.h_min = c.simple.collision.h_min;
+  r.d = 2 * p.radius;
+  r.rho_p = p.density;
+  r.rho_f = c.density;
+  r.mu = c.viscosity;
+  r.weight = (p.density - c.density) * std::numbers::pi * p.radius * p.radius * std::abs(c.gravity2);
+  auto ts = read_csv_columns(dir / "run" / "timeseries.csv");
+  r.t = ts.at("t");
+  r.y1 = ts.at("p1_y");
+  r.y2 = ts.at("p2_y");
+  r.v1 = ts.at("p1_v");
+  r.v2 = ts.at("p2_v");
+  r.u1 = ts.at("p1_u");
+  r.u2 = ts.at("p2_u");
+  r.gap = ts.at("p1_gap");
+  r.N = ts.at("p1_N");
+  r.min_gap = *std::min_element(r.gap.begin(), r.gap.end());
+  auto cs = read_csv_columns(dir / "run" / "contacts.csv");
+  if (!cs["t_start"].empty()) {
+    r.t_c = cs.at("t_start")[0];
+    r.t_sep = cs.at("t_end")[0];
+    r.gap_c = cs.at("gap_start")[0];
+    r.w_c = std::abs(cs.at("w_pre")[0]);
+  }
+  return r;
+}
+
+double re_max(const PairRun& r) {
+  double v = 0;
+  for (std::size_t k = 0; k < r.t.size(); ++k) v = std::max({v, std::abs(r.v1[k]), std::abs(r.v2[k])});
+  return r.rho_f * v * r.d / r.mu;
+}
+
+double impact_stokes(const PairRun& r) { return r.rho_p * r.w_c * r.d / (9 * r.mu); }
+
+double peak_approach_stokes(const PairRun& r) {
+  double w = 0;  // disc 2 (above) approaches disc 1 while v1 - v2 > 0
+  for (std::size_t k = 0; k < r.t.size() && r.t[k] < r.t_c; ++k) w = std::max(w, r.v1[k] - r.v2[k]);
+  return r.rho_p * w * r.d / (9 * r.mu);
+}
+
+double largest_gap_after_contact(const PairRun& r, double window) {
+  double g = 0;
+  for (std::size_t k = 0; k < r.t.size(); ++k)
+    if (r.t[k] >= r.t_c && r.t[k] <= r.t_c + window) g = std::max(g, r.gap[k]);
+  return g;
+}
+
+double velocity_change_before_contact(const PairRun& run, const PairRun& ref) {
+  double dv = 0, vmax = 0;
+  for (std::size_t k = 0; k < ref.t.size() && ref.t[k] < std::min(ref.t_c, run.t_c); ++k) {
+    dv = std::max(dv, std::abs(interpolate_linear(run.t, run.v2, ref.t[k]) - ref.v2[k]));
+    vmax = std::max(vmax, std::abs(ref.v2[k]));
+  }
+  return dv / vmax;
+}
+
+FigureRef draw_pair_velocity_figure(const CheckContext& ctx, const std::string& stem, const std::string& title,
+                                    const std::vector<const PairRun*>& runs, const std::string& caption) {
+  std::string dat = "# bouncekit verify " + stem + ": t [s], v1, v2, u1, u2 [cm/s] (1 leading, 2 trailing), gap [cm]; "
+                    "one block per run\n";
+  char buf[200];
+  for (const PairRun* r : runs) {
+    for (std::size_t k = 0; k < r->t.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.8g,%.8g,%.8g,%.8g\n", r->t[k], r->v1[k], r->v2[k], r->u1[k],
+                    r->u2[k], r->gap[k]);
+      dat += buf;
+    }
+    dat += "\n\n";
+  }
+  Figure f;
+  f.title = title;
+  f.xlabel = "t [s]";
+  f.ylabel = "v [cm/s]";
+  f.ylabel2 = "u [cm/s]";
+  f.multiplot_two_rows = true;
+  f.size = "900,900";
+  f.key = "top right";
+  f.preamble = {"set datafile separator ','"};
+  for (int panel = 0; panel < 2; ++panel)
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::string idx = "index " + std::to_string(k);
+      f.series.push_back({stem + ".dat", panel == 0 ? "1:2" : "1:4", "leading, " + runs[k]->label, "lines lw 2", idx});
+      f.series.push_back(
+          {stem + ".dat", panel == 0 ? "1:3" : "1:5", "trailing, " + runs[k]->label, "lines lw 2 dt 2", idx});
+      f.panel_of.insert(f.panel_of.end(), {panel, panel});
+    }
+  return draw_figure(ctx, stem + ".dat", dat, stem + ".png", f, caption);
+}
+
+FigureRef draw_normal_force_figure(const CheckContext& ctx, const std::string& stem, const std::string& title,
+                                   const std::vector<double>& t, const std::vector<double>& N, double weight,
+                                   const std::string& label) {
+  std::string dat = "# bouncekit verify " + stem + ": t [s], N [dyn] (eq 4.6), " + label + "\n";
+  char buf[80];
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%.8g,%.8g\n", t[k], std::isnan(N[k]) ? 0.0 : N[k]);
+    dat += buf;
+  }
+  Figure f;
+  f.title = title;
+  f.xlabel = "t [s]";
+  f.ylabel = "N [dyn]";
+  f.key = "top right";
+  f.preamble = {"set datafile separator ','"};
+  f.series.push_back({stem + ".dat", "1:2", "CFD, " + label, "lines lw 2", ""});
+  char w[64];
+  std::snprintf(w, sizeof w, "%.4g", weight);
+  return draw_figure(ctx, stem + ".dat", dat, stem + ".png", f,
+                     "The normal force N between the discs (eq 4.6, from the sums of the rigidity force), as in the "
+                     "paper's Fig. 8; a disc's buoyant weight is " + std::string(w) + " dyn.");
+}
+
+}  // namespace bouncekit::verify

@@ -1,0 +1,41 @@
+#pragma once
+// Two-disc collision cases (verify/cases/dkt-*.toml, singh2003.toml): a run of
+// the case file with some lines replaced, its time series and its first
+// contact, and the figures the checks share. Disc 1 leads (falls first).
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bouncekit/verify/check.hpp"
+#include "case_text.hpp"
+
+namespace bouncekit::verify {
+
+struct PairRun {
+  std::string label;  // for the figures' keys
+  double h = 0, dt = 0, h_min = 0, d = 0, rho_p = 0, rho_f = 0, mu = 0, weight = 0, seconds = 0;
+  double t_c = NAN, t_sep = NAN, gap_c = NAN, w_c = NAN, min_gap = NAN;  // the first contact (t_sep NaN: not ended)
+  std::vector<double> t, y1, y2, v1, v2, u1, u2, gap, N;
+};
+
+// Runs verify/cases/<name>.toml with `variant` in dir (case_text.hpp) and reads it back.
+PairRun run_pair(const std::string& name, const std::string& label, const CaseVariant& variant,
+                 const std::filesystem::path& dir);
+
+double re_max(const PairRun& r);                       // rho_f max(|v1|, |v2|) d / mu
+double impact_stokes(const PairRun& r);                // rho_p w d / (9 mu), w the approach speed at the contact
+double peak_approach_stokes(const PairRun& r);         // the same at the fastest approach before it
+double largest_gap_after_contact(const PairRun& r, double window);  // over [t_c, t_c + window]
+// max |v2(run) - v2(ref)| / max |v2(ref)| over ref's times before its contact: the grid or step dependence.
+double velocity_change_before_contact(const PairRun& run, const PairRun& ref);
+
+// v (top) and u (bottom) of both discs, one block per run; the file stem names the .dat and .png.
+FigureRef draw_pair_velocity_figure(const CheckContext& ctx, const std::string& stem, const std::string& title,
+                                    const std::vector<const PairRun*>& runs, const std::string& caption);
+// N(t) of the pair's first run in `runs` (the paper's Fig. 8).
+FigureRef draw_normal_force_figure(const CheckContext& ctx, const std::string& stem, const std::string& title,
+                                   const std::vector<double>& t, const std::vector<double>& N, double weight,
+                                   const std::string& label);
+
+}  // namespace bouncekit::verify
