@@ -33,7 +33,7 @@ double velocity_change_before_contact(const PairRun& run, const PairRun& ref);
 // v (top) and u (bottom) of both discs, one block per run; the file stem names the .dat and .png.
 FigureRef draw_pair_velocity_figure(const CheckContext& ctx, const std::string& stem, const std::string& title,
                                     const std::vector<const PairRun*>& runs, const std::string& caption);
-// N(t) of the pair's first run in `runs` (the paper's Fig. 8).
+// N(t) of one run (the paper's Fig. 8), with a disc's buoyant weight in the caption.
 FigureRef draw_normal_force_figure(const CheckContext& ctx, const std::string& stem, const std::string& title,
                                    const std::vector<double>& t, const std::vector<double>& N, double weight,
                                    const std::string& label);
