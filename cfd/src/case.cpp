@@ -144,6 +144,7 @@ CfdCase load_case(const std::filesystem::path& file) {
     ss.tol_mass = s->real("tol_mass", 1e-300, 1.0, ss.tol_mass);
     ss.tol_velocity = s->real("tol_velocity", 1e-300, 1.0, ss.tol_velocity);
     ss.simplec = s->boolean("simplec", ss.simplec);
+    ss.viscous_pressure = s->boolean("viscous_pressure", ss.viscous_pressure);
     ss.momentum.theta = s->real("theta", 0.5, 1.0, ss.momentum.theta);  // 1: backward Euler (steady runs)  // SIMPLEC velocity correction (diffusion-dominated runs)
     c.u_ref = s->real("u_ref", 1e-300, 1e30, u_bc > 0 ? u_bc : 1.0);
     s->reject_unknown_keys();
@@ -160,6 +161,7 @@ CfdCase load_case(const std::filesystem::path& file) {
   P.emplace_back("simple.tol_velocity", exact(c.simple.tol_velocity));
   P.emplace_back("simple.u_ref", exact(c.u_ref));
   P.emplace_back("simple.simplec", c.simple.simplec ? "true" : "false");
+  P.emplace_back("simple.viscous_pressure", c.simple.viscous_pressure ? "true" : "false");
   P.emplace_back("simple.theta", exact(c.simple.momentum.theta));
 
   if (auto o = root.optional_table("output")) {

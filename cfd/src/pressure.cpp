@@ -176,7 +176,7 @@ double continuity_residual(const Grid& g, const XFaceField& u, const YFaceField&
 }
 
 PressureCorrection correct_pressure(const Grid& g, const PoissonCoefficients& c, PressureSolver& solver, double tau,
-                                    double alpha_p, double u_ref, FlowState& s) {
+                                    double alpha_p, double u_ref, FlowState& s, double visc) {
   PressureCorrection out;
   out.mass_residual = continuity_residual(g, s.u, s.v, u_ref);
   CellField rhs = mass_imbalance(g, s.u, s.v);
@@ -193,7 +193,12 @@ PressureCorrection correct_pressure(const Grid& g, const PoissonCoefficients& c,
     }
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) s.v(i, j) += tau * c.cy(i, j) * (pc(i, j - 1) - pc(i, j)) / g.yface_area(i, j);
-  for (std::size_t k = 0; k < pc.data().size(); ++k) s.p.data()[k] += alpha_p * pc.data()[k];
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      // rhs = -m / tau, so div u* = m / V = -tau rhs / V.
+      const double div = visc != 0 ? -tau * rhs(i, j) / g.cell_volume(i, j) : 0.0;
+      s.p(i, j) += alpha_p * (pc(i, j) - visc * div);
+    }
   return out;
 }
 

@@ -130,7 +130,8 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
     const double tau = correction_scale(grid_, mat_, mr, set_.simplec, dt);
     rep.seconds_momentum += since(t0);
     t0 = Clock::now();
-    const PressureCorrection pc = correct_pressure(grid_, pc_, *solver_, tau, set_.alpha_p, u_ref_, s);
+    const PressureCorrection pc = correct_pressure(grid_, pc_, *solver_, tau, set_.alpha_p, u_ref_, s,
+                                                   set_.viscous_pressure ? set_.momentum.theta * mat_.mu : 0.0);
     rep.seconds_pressure += since(t0);
     if (!particles_.empty()) {
       t0 = Clock::now();

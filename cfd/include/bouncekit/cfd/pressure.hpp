@@ -89,8 +89,10 @@ double continuity_residual(const Grid& g, const XFaceField& u, const YFaceField&
 struct PressureCorrection {
   double mass_residual = 0;  // continuity_residual of the predictor u* (before the correction)
 };
-// Solves for p' with the given tau, corrects u, v (interior faces) and p += alpha_p p'.
+// Solves for p' with the given tau, corrects u, v (interior faces) and
+// p += alpha_p (p' - visc div u*). visc = 0 is SIMPLE's update; visc = theta mu
+// adds the viscous part of the Schur complement's inverse (see SimpleSettings::viscous_pressure).
 PressureCorrection correct_pressure(const Grid& g, const PoissonCoefficients& c, PressureSolver& solver, double tau,
-                                    double alpha_p, double u_ref, FlowState& s);
+                                    double alpha_p, double u_ref, FlowState& s, double visc = 0.0);
 
 }  // namespace bouncekit::cfd

@@ -37,6 +37,15 @@ struct SimpleSettings {
   // alpha_p = 0.8). SIMPLEC is exact for smooth modes and under-corrects
   // only the rough ones. Default false: the cavity cases were tuned with SIMPLE.
   bool simplec = false;
+  // The pressure update p += alpha_p (p' - theta mu div u*) (Cahouet & Chabard
+  // 1988): for a uniform grid and density the inverse of the Schur complement
+  // of the momentum operator rho/dt - theta mu Lap is (rho/dt) Lap^-1 + theta mu,
+  // and p' supplies only the first part. Without the second, the p' error
+  // modes of wavenumber k decay by 1/(1 + nu dt k^2) per outer iteration:
+  // fine at nu dt / h^2 <~ 1, a stall at nu dt / h^2 = 64 (the low-Re bounce).
+  // Meant with simplec = true and alpha_u = 1 (tau = dt then, the smooth
+  // modes' exact response).
+  bool viscous_pressure = false;
   RigiditySettings rigidity;  // the DLM force iteration (runs with particles)
   CollisionSettings collision;  // §4 (collision.hpp): off unless the case has [collision]
   void validate() const;      // InputError on out-of-range values
