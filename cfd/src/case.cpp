@@ -231,6 +231,10 @@ CfdCase load_case(const std::filesystem::path& file) {
                                 ? RigiditySettings::Rim::rigid
                                 : RigiditySettings::Rim::blended;
     c.simple.rigidity.rim_resistance = d->real("rim_resistance", 1e-3, 1e12, c.simple.rigidity.rim_resistance);
+    const bool mixture = c.simple.rigidity.inertia == RigiditySettings::Inertia::mixture;
+    c.simple.rigidity.inertia = d->choice("inertia", {"rigid", "mixture"}, mixture ? "mixture" : "rigid") == "mixture"
+                                    ? RigiditySettings::Inertia::mixture
+                                    : RigiditySettings::Inertia::rigid;
     d->reject_unknown_keys();
   }
   if (!c.particles.empty()) {
@@ -239,6 +243,7 @@ CfdCase load_case(const std::filesystem::path& file) {
     P.emplace_back("dlm.min_fraction", exact(c.simple.rigidity.min_fraction));
     P.emplace_back("dlm.rim", c.simple.rigidity.rim == RigiditySettings::Rim::rigid ? "rigid" : "blended");
     P.emplace_back("dlm.rim_resistance", exact(c.simple.rigidity.rim_resistance));
+    P.emplace_back("dlm.inertia", c.simple.rigidity.inertia == RigiditySettings::Inertia::mixture ? "mixture" : "rigid");
   }
   if (auto d = root.optional_table("collision")) {
     if (c.particles.empty()) throw InputError(d->where("h_min") + ": [collision] needs particles, and the case has none");

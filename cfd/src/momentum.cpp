@@ -363,9 +363,12 @@ int adi(const System& s, std::vector<double>& x, int max_sweeps, double reductio
   return sweep;
 }
 
+inline double convect(const Material& m, double rho_face) { return m.rho_convect > 0 ? m.rho_convect : rho_face; }
+
 // Fills row k of the system from the faces of an interior node.
-inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, double vol, double dt, double ex,
-                     double dp_area, double force, double alpha, double x_cur, double theta) {
+// rho: the density of the time derivative; rc: of the convection (Material::rho_convect).
+inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, double rc, double vol, double dt,
+                     double ex, double dp_area, double force, double alpha, double x_cur, double theta) {
   double aP = rho * vol / dt + theta * f.sink;
   double b = ex + dp_area + force * vol;
   double* anb[4] = {&sys.aW[k], &sys.aE[k], &sys.aS[k], &sys.aN[k]};
@@ -374,14 +377,14 @@ inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, do
     const Face& x = f.f[q];
     if (x.wrap) {
       *anb[q] = 0.0;
-      *wrap[q] = theta * (x.D + rho * std::max(-x.F, 0.0));
-      aP += theta * (x.D + rho * std::max(x.F, 0.0));
-      b -= theta * rho * x.F * x.dq;
+      *wrap[q] = theta * (x.D + rc * std::max(-x.F, 0.0));
+      aP += theta * (x.D + rc * std::max(x.F, 0.0));
+      b -= theta * rc * x.F * x.dq;
       continue;
     }
-    aP += theta * (x.D + rho * std::max(x.F, 0.0));
-    const double a = theta * (x.D + rho * std::max(-x.F, 0.0));
-    b -= theta * rho * x.F * x.dq;  // deferred correction: QUICK - upwind, from the latest iterate
+    aP += theta * (x.D + rc * std::max(x.F, 0.0));
+    const double a = theta * (x.D + rc * std::max(-x.F, 0.0));
+    b -= theta * rc * x.F * x.dq;  // deferred correction: QUICK - upwind, from the latest iterate
     if (x.fixed) {
       b += a * x.nb;
       *anb[q] = 0.0;
@@ -397,21 +400,24 @@ inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, do
 }  // namespace
 
 MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt,
-                               double theta) {
+                               double theta, const FlowState* body) {
   MomentumExplicit ex{XFaceField(g), YFaceField(g)};
+  const FlowState& b = body ? *body : s;
   const int nx = g.nx(), ny = g.ny();
   const int i0 = bc.periodic1() ? 0 : 1;
   for (int j = 0; j < ny; ++j)
     for (int i = i0; i < nx; ++i) {
-      const double rho = m.rho_u(i, j);
+      const double rho = m.rho_u(i, j), rc = convect(m, rho);
       const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
-      ex.ru(i, j) = rho * u_vol(g, bc, i, j) / dt * s.u(i, j) + (1 - theta) * apply_L(f, s.u(i, j), rho);
+      ex.ru(i, j) = (rc * s.u(i, j) + (rho - rc) * b.u(i, j)) * u_vol(g, bc, i, j) / dt +
+                    (1 - theta) * apply_L(f, s.u(i, j), rc);
     }
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      const double rho = m.rho_v(i, j);
+      const double rho = m.rho_v(i, j), rc = convect(m, rho);
       const Faces4 f = v_faces(g, bc, m.mu, s.u, s.v, i, j);
-      ex.rv(i, j) = rho * g.v_volume(i, j) / dt * s.v(i, j) + (1 - theta) * apply_L(f, s.v(i, j), rho);
+      ex.rv(i, j) = (rc * s.v(i, j) + (rho - rc) * b.v(i, j)) * g.v_volume(i, j) / dt +
+                    (1 - theta) * apply_L(f, s.v(i, j), rc);
     }
   return ex;
 }
@@ -435,7 +441,7 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
       const std::size_t k = std::size_t(j) * (nx + 1) + i;
       const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
       const int iw = per && i == 0 ? nx - 1 : i - 1;
-      fill_row(su, k, f, m.rho_u(i, j), u_vol(g, bc, i, j), dt, ex.ru(i, j),
+      fill_row(su, k, f, m.rho_u(i, j), convect(m, m.rho_u(i, j)), u_vol(g, bc, i, j), dt, ex.ru(i, j),
                (s.p(iw, j) - s.p(i, j)) * g.xface_area(j), s.fx(i, j) + (m.rho_u(i, j) - m.rho_ref) * m.gravity1, set.alpha_u,
                s.u(i, j), set.theta);
       res.ap_u(i, j) = su.aP[k];
@@ -456,7 +462,7 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
       // direction) makes the net force -dp/dr V, not the face-area difference.
       const double dp = s.p(i, j - 1) - s.p(i, j);
       const double fp = axi ? dp / g.y().centre_gap(j) * g.v_volume(i, j) : dp * g.yface_area(i, j);
-      fill_row(sv, k, f, m.rho_v(i, j), g.v_volume(i, j), dt, ex.rv(i, j), fp,
+      fill_row(sv, k, f, m.rho_v(i, j), convect(m, m.rho_v(i, j)), g.v_volume(i, j), dt, ex.rv(i, j), fp,
                s.fy(i, j) + (m.rho_v(i, j) - m.rho_ref) * m.gravity2, set.alpha_u, s.v(i, j), set.theta);
       res.ap_v(i, j) = sv.aP[k];
       res.nb_v(i, j) = sv.aW[k] + sv.aE[k] + sv.aS[k] + sv.aN[k] + sv.wW[k] + sv.wE[k];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "bouncekit/error.hpp"
 #include "bouncekit/format.hpp"
@@ -44,6 +45,7 @@ SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings 
     particles_ = ParticleSystem(grid_, bc_, mat_.rho_f, std::move(particles), set_.rigidity, set_.collision,
                                 mat_.gravity1, mat_.gravity2);
     mat_.rho_ref = mat_.rho_f;
+    if (set_.rigidity.inertia == RigiditySettings::Inertia::rigid) mat_.rho_convect = mat_.rho_f;
     particles_.fill_density(grid_, mat_);
   }
   const auto t0 = Clock::now();
@@ -116,7 +118,13 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
   const XFaceField u0 = s.u;
   const YFaceField v0 = s.v;
   auto t0 = Clock::now();
-  const MomentumExplicit ex = explicit_part(grid_, bc_old_, mat_, s, dt, set_.momentum.theta);
+  std::optional<FlowState> body;  // the bodies' rigid velocity, for their excess inertia (RigiditySettings::inertia)
+  if (mat_.rho_convect > 0) {
+    body = s;
+    particles_.impose_rigid_velocity(grid_, *body);
+  }
+  const MomentumExplicit ex =
+      explicit_part(grid_, bc_old_, mat_, s, dt, set_.momentum.theta, body ? &*body : nullptr);
   apply_boundary_velocity(grid_, bc_, s.u, s.v);
   rep.seconds_momentum += since(t0);
   particles_.begin_step();

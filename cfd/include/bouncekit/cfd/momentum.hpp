@@ -47,12 +47,16 @@ struct MomentumSettings {
 };
 
 // The explicit half of Crank-Nicolson at time level n, plus rho V u^n / dt.
+// With Material::rho_convect > 0 the inertia is split as rho_c V u^n +
+// (rho - rho_c) V u_b^n: `body` (if given) holds the velocity the excess
+// density carries, the bodies' rigid velocities on their covers (a face the
+// body has just covered holds the fluid's u^n, which is not the body's).
 struct MomentumExplicit {
   XFaceField ru;
   YFaceField rv;
 };
 MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt,
-                               double theta);
+                               double theta, const FlowState* body = nullptr);
 
 // Diagonals of the (under-relaxed) momentum systems: what SIMPLE's velocity
 // correction d = A / a_P needs.

@@ -121,6 +121,20 @@ struct RigiditySettings {
   // W = 1.5 d channel at d/h 20, 40, 80: 56.6, 59.9, 61.1 (s = 10), smooth
   // first order, where the rigid rim gives 60.0, 65.0, 63.8.
   double rim_resistance = 10.0;
+  // The excess inertia (rho_P - rho_f) phi of eq 2.14's rho Du/Dt.
+  // rigid (default): it moves with the body: rho_f Du/Dt + (rho - rho_f)
+  // (u^{n+1} - u_R^n) / dt, u_R^n the body's rigid velocity on its cover at
+  // the start of the step, and convection by rho_f. For a rigid body the two
+  // terms dropped, (rho_P - rho_f)(u . grad) u and the fluid's u^n on the
+  // faces the body has just covered, vanish or integrate to zero in the
+  // continuum; discretely, the stencils across the rim see the fluid's
+  // non-rigid velocity and the excess density turns it into a net force.
+  // mixture: rho Du/Dt as written, rho the face's blend. Measured (a sphere
+  // at rho_P/rho_f 1e4 moving at Re 850 with no gravity, d/h 8, 1.5 d/U):
+  // its speed changes by +16% (mixture), -4.2% (rigid convection, mixture
+  // u^n), -0.14% (rigid).
+  enum class Inertia { rigid, mixture };
+  Inertia inertia = Inertia::rigid;
   void validate() const;
 };
 

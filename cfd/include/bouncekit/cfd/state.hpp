@@ -26,6 +26,9 @@ struct Material {
   // hydrostatic pressure rho_f g.x out of p (runs with particles); 0 keeps
   // the full rho g (a body-force-driven channel).
   double rho_ref = 0.0;
+  // The density of the convection term: > 0, this one (runs with particles:
+  // rho_f, see RigiditySettings::inertia); 0, the face densities rho_u, rho_v.
+  double rho_convect = 0.0;
   Material() = default;
   Material(const Grid& g, double rho, double mu_);  // uniform; InputError unless rho > 0, mu > 0
 };
