@@ -409,14 +409,16 @@ MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material
     for (int i = i0; i < nx; ++i) {
       const double rho = m.rho_u(i, j), rc = convect(m, rho);
       const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
-      ex.ru(i, j) = (rc * s.u(i, j) + (rho - rc) * b.u(i, j)) * u_vol(g, bc, i, j) / dt +
+      const double vol = u_vol(g, bc, i, j);  // rho V u^n / dt, plus the excess's correction (0 without bodies)
+      ex.ru(i, j) = rho * vol / dt * s.u(i, j) + (rho - rc) * vol / dt * (b.u(i, j) - s.u(i, j)) +
                     (1 - theta) * apply_L(f, s.u(i, j), rc);
     }
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const double rho = m.rho_v(i, j), rc = convect(m, rho);
       const Faces4 f = v_faces(g, bc, m.mu, s.u, s.v, i, j);
-      ex.rv(i, j) = (rc * s.v(i, j) + (rho - rc) * b.v(i, j)) * g.v_volume(i, j) / dt +
+      const double vol = g.v_volume(i, j);
+      ex.rv(i, j) = rho * vol / dt * s.v(i, j) + (rho - rc) * vol / dt * (b.v(i, j) - s.v(i, j)) +
                     (1 - theta) * apply_L(f, s.v(i, j), rc);
     }
   return ex;
