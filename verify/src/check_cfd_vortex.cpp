@@ -357,9 +357,8 @@ CheckResult check_cfd_vortex_eames_dalziel(const CheckContext& ctx) {
                          "measured -1.5% (k = -1), -1.7% (k = 0) for d/h 12 -> 16; 5%, three times it "
                          "(--full, 16 -> 32: -5.1%, -5.4%, measured: d/h 16 is not yet asymptotic)"});
   }
-  res.notes.push_back("The sphere's motion is prescribed (stop_time): a free sphere 1e4 times denser than the fluid "
-                      "gained 4.8% of U per d/U on this grid (the SIMPLE outer loop stalls at a mass residual ~0.02), "
-                      "see the case file. No streakline (Fig. 24's black line) is drawn.");
+  res.notes.push_back("The sphere's motion is prescribed (stop_time), as Eames & Dalziel drove theirs; see the case "
+                      "file. No streakline (Fig. 24's black line) is drawn.");
   if (!ctx.report_dir.empty()) res.figures.push_back(draw_frames(ctx, run, 10.0));
   return res;
 }
