@@ -24,6 +24,8 @@ add_library(bouncekit_verify
   src/check_cfd_glowinski.cpp
   src/check_cfd_lowre.cpp
   src/check_cfd_vortex.cpp
+  src/check_cfd_vortex_falling.cpp
+  src/vortex_frames.cpp
   src/pair_run.cpp
   src/case_text.cpp
   src/figures.cpp

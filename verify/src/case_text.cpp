@@ -77,20 +77,31 @@ double interpolate_linear(const std::vector<double>& x, const std::vector<double
   return y[k - 1] + (at - x[k - 1]) / (x[k] - x[k - 1]) * (y[k] - y[k - 1]);
 }
 
-double run_case_variant(const std::filesystem::path& file, const CaseVariant& v, const std::filesystem::path& dir) {
+cfd::CfdCase load_case_variant(const std::filesystem::path& file, const CaseVariant& v,
+                               const std::filesystem::path& dir) {
   std::string text = read_text_file(file);
   for (const auto& [from, to] : v.replace) replace_once(text, from, to, file);
   ensure_directory(dir);
   write_file_atomic(dir / "case.toml", text);
   cfd::CfdCase c = cfd::load_case(dir / "case.toml");
   if (!std::isnan(v.t_end)) c.t_end = v.t_end;
+  return c;
+}
+
+double run_loaded_case(const cfd::CfdCase& c, const std::filesystem::path& dir,
+                       std::function<void(const cfd::StepView&)> on_step) {
   cfd::RunOptions opt;
   opt.out = dir / "run";
   opt.quiet = true;
+  opt.on_step = std::move(on_step);
   std::filesystem::remove_all(opt.out);
   const auto t0 = std::chrono::steady_clock::now();
   cfd::run_case(c, opt);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double run_case_variant(const std::filesystem::path& file, const CaseVariant& v, const std::filesystem::path& dir) {
+  return run_loaded_case(load_case_variant(file, v, dir), dir);
 }
 
 }  // namespace bouncekit::verify

@@ -3,10 +3,14 @@
 // quicker grid, another parameter) and read its CSV outputs back.
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "bouncekit/cfd/case.hpp"
+#include "bouncekit/cfd/run.hpp"
 
 namespace bouncekit::verify {
 
@@ -25,6 +29,14 @@ struct CaseVariant {
   double t_end = NAN;
 };
 double run_case_variant(const std::filesystem::path& file, const CaseVariant& v, const std::filesystem::path& dir);
+// Its two halves, for a check that reads the case or observes the run:
+// the variant written as dir/case.toml and loaded (t_end applied), and a
+// loaded case run into dir/run (emptied first), on_step watching it if set;
+// the wall time [s].
+cfd::CfdCase load_case_variant(const std::filesystem::path& file, const CaseVariant& v,
+                               const std::filesystem::path& dir);
+double run_loaded_case(const cfd::CfdCase& c, const std::filesystem::path& dir,
+                       std::function<void(const cfd::StepView&)> on_step = {});
 
 // The replacements that scale a case file's grid and step by `factor` (< 1:
 // finer): its two refined axes' "fine = fine0," (the first two occurrences)

@@ -136,6 +136,8 @@ const std::vector<Check>& all_checks() {
        "the contact and --full's mesh, step and roughness items pass."},
       {"cfd-vortex-eames-dalziel", "Sphere at constant speed stopping at a wall, Re 850: the contact, the secondary vortex ring, the primary ring along the wall (§5.4, Fig. 24)",
        check_cfd_vortex_eames_dalziel},
+      {"cfd-vortex-falling", "Sphere falling under gravity onto a wall, Re 865, e_dc 0, 0.5, 1: Re at the contact, the jump, the rebound, the secondary vortex ring (§5.4, Figs. 25-26)",
+       check_cfd_vortex_falling},
     };
     // Quick-mode seconds on one core, measured in the report of a fresh clone
     // (2026-12-15, ctest -j2): the order of run_checks on several workers.

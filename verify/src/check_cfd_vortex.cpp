@@ -34,7 +34,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,8 +46,8 @@
 #include "bouncekit/format.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/verify/check.hpp"
-#include "bouncekit/version.hpp"
 #include "case_text.hpp"
+#include "vortex_frames.hpp"
 
 namespace bouncekit::verify {
 namespace {
@@ -61,23 +60,18 @@ constexpr const char* kFileDt = "0.0125";
 constexpr int kFirstFrame = -1, kLastFrame = 5;  // Fig. 24 (a)-(g): t - t_c = k tau'
 constexpr double kHminOverD = 9.2e-4;            // Fig. 24: h_min = 9.2 um, d taken as 1 cm
 
-// The vorticity at one of the paper's frame times.
-struct Frame {
-  int k = 0;          // t - t_c = k tau'
-  double t = 0;       // when taken (the first step at or after the target)
-  double zc = 0, u = 0;  // the sphere's centre and velocity then
-  cfd::CellField omega, phi;
-};
+// A frame at t - t_c = k tau' (k an integer here), taken at the first step at or after it.
+using Frame = VortexFrame;
 
 struct VortexRun {
   int per_d = 0;
   double dt = 0, seconds = 0;
-  double a = 0, u0 = 0, z0 = 0;
+  double u0 = 0, z0 = 0;
   double t_c = NAN, gap_c = NAN;  // the stop (stop_time) and the gap then
-  std::vector<double> zf, rf;  // the grid's faces
+  VortexGeometry geo;
   std::vector<double> t, u, gap;
   std::vector<Frame> frames;
-  double tau() const { return 2 * a / u0; }
+  double tau() const { return 2 * geo.a / u0; }
 };
 
 // Runs the case with d/h = per_d (dt scaled with h) to t_end (NaN: the
@@ -85,15 +79,10 @@ struct VortexRun {
 // VTK into dir/frames if vtk.
 VortexRun run_vortex(int per_d, double t_end, const fs::path& dir, bool vtk) {
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "vortex-eames-dalziel.toml";
-  std::string text = read_text_file(file);
-  for (const auto& [from, to] : scale_grid_and_step(kFileFine, kFileDt, double(kFileGrid) / per_d))
-    replace_once(text, from, to, file);
+  CaseVariant v{scale_grid_and_step(kFileFine, kFileDt, double(kFileGrid) / per_d), t_end};
   // The check writes VTK at the frame times itself; the file's every-d/U fields are for `bouncekit cfd`.
-  replace_once(text, "\nvtk = 80\n", "\nvtk = 0\n", file);
-  ensure_directory(dir);
-  write_file_atomic(dir / "case.toml", text);
-  cfd::CfdCase c = cfd::load_case(dir / "case.toml");
-  if (!std::isnan(t_end)) c.t_end = t_end;
+  v.replace.emplace_back("\nvtk = 80\n", "\nvtk = 0\n");
+  const cfd::CfdCase c = load_case_variant(file, v, dir);
   if (c.particles.size() != 1 || c.particles[0].motion != cfd::Motion::prescribed || !(c.particles[0].u1 < 0) ||
       !std::isfinite(c.particles[0].stop_time))
     throw InputError(file.string() + ": the check needs one prescribed sphere moving towards -z with a stop_time");
@@ -101,45 +90,23 @@ VortexRun run_vortex(int per_d, double t_end, const fs::path& dir, bool vtk) {
   VortexRun r;
   r.per_d = per_d;
   r.dt = *c.dt;
-  r.a = c.particles[0].radius;
+  r.geo.a = c.particles[0].radius;
   r.u0 = -c.particles[0].u1;
   r.z0 = c.particles[0].c1;
   r.t_c = c.particles[0].stop_time;
-  r.zf = c.grid.x().face;
-  r.rf = c.grid.y().face;
+  r.geo.zf = c.grid.x().face;
+  r.geo.rf = c.grid.y().face;
   std::optional<cfd::VtkSeries> series;
   if (vtk) series.emplace(dir / "frames", "eames_dalziel");
   int next = kFirstFrame;
-  cfd::RunOptions opt;
-  opt.out = dir / "run";
-  opt.quiet = true;
   // Each frame at the first step at or after t_c + k tau' (a step ends on t_c).
-  opt.on_step = [&](const cfd::StepView& s) {
+  r.seconds = run_loaded_case(c, dir, [&](const cfd::StepView& s) {
     const cfd::ParticleState& p = s.particles[0];
     if (std::abs(s.state.t - r.t_c) < 1e-9 * r.dt) r.gap_c = p.gap;
     if (next > kLastFrame || s.state.t < r.t_c + next * r.tau() - 1e-9 * r.dt) return;
-    Frame fr;
-    fr.k = next++;
-    fr.t = s.state.t;
-    fr.zc = p.c1;
-    fr.u = p.u1;
-    fr.omega = cfd::vorticity(s.grid, s.state.u, s.state.v);
-    fr.phi = s.phi;
-    if (series) {
-      cfd::FlowFields ff;
-      ff.u = &s.state.u;
-      ff.v = &s.state.v;
-      ff.p = &s.state.p;
-      ff.extra.emplace_back("phi", &s.phi);
-      series->write(s.grid, ff, s.state.t, version_string());
-    }
-    r.frames.push_back(std::move(fr));
-  };
-  fs::remove_all(opt.out);
-  const auto t0 = std::chrono::steady_clock::now();
-  cfd::run_case(c, opt);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  auto ts = read_csv_columns(opt.out / "timeseries.csv");
+    r.frames.push_back(take_frame(s, next++, series ? &*series : nullptr));
+  });
+  auto ts = read_csv_columns(dir / "run" / "timeseries.csv");
   r.t = ts.at("t");
   r.u = ts.at("p1_u");
   r.gap = ts.at("p1_gap");
@@ -152,33 +119,12 @@ const Frame* frame(const VortexRun& r, int k) {
   return nullptr;
 }
 
-// Vorticity of one sign s (+1, -1) over the fluid cells (phi = 0) of a
-// region of the r-z plane: its circulation sum s omega dz dr, and the
-// position of its largest s omega.
-struct Blob {
-  double circulation = 0, peak = 0, z = NAN, r = NAN;
-};
-template <class In>
-Blob blob(const VortexRun& run, const Frame& f, double s, In&& in) {
-  Blob b;
-  const int nz = int(run.zf.size()) - 1, nr = int(run.rf.size()) - 1;
-  for (int j = 0; j < nr; ++j)
-    for (int i = 0; i < nz; ++i) {
-      const double z = 0.5 * (run.zf[i] + run.zf[i + 1]), r = 0.5 * (run.rf[j] + run.rf[j + 1]);
-      const double w = s * f.omega(i, j);
-      if (f.phi(i, j) > 0 || w <= 0 || !in(z, r)) continue;
-      b.circulation += w * (run.zf[i + 1] - run.zf[i]) * (run.rf[j + 1] - run.rf[j]);
-      if (w > b.peak) b.peak = w, b.z = z, b.r = r;
-    }
-  return b;
-}
-
 // The shell around the sphere's upper half where Fig. 24(c) has the secondary
 // ring: outside the sphere, within 0.5 d of its surface, above its equator.
 auto upper_shell(const VortexRun& run, const Frame& f) {
   return [&run, zc = f.zc](double z, double r) {
     const double dist = std::hypot(z - zc, r);
-    return z >= zc && dist > run.a && dist < run.a + 0.5 * 2 * run.a;
+    return z >= zc && dist > run.geo.a && dist < run.geo.a + 0.5 * 2 * run.geo.a;
   };
 }
 
@@ -186,8 +132,8 @@ auto upper_shell(const VortexRun& run, const Frame& f) {
 // more than 0.1 d from the sphere and the wall (their boundary layers carry
 // the largest |omega| on these grids, the cores the next).
 Blob primary_core(const VortexRun& run, const Frame& f, double s) {
-  const double band = 0.1 * 2 * run.a;
-  return blob(run, f, s, [&](double z, double r) { return z > band && std::hypot(z - f.zc, r) > run.a + band; });
+  const double band = 0.1 * 2 * run.geo.a;
+  return blob(run.geo, f, s, [&](double z, double r) { return z > band && std::hypot(z - f.zc, r) > run.geo.a + band; });
 }
 
 // Fig. 24 as one gnuplot figure: a panel per frame, omega in the r-z plane
@@ -197,49 +143,21 @@ FigureRef draw_frames(const CheckContext& ctx, const VortexRun& run, double clip
   std::string dat = "# bouncekit verify cfd-vortex-eames-dalziel: r/d, z/d, omega d/U per cell (d/h = " +
                     std::to_string(run.per_d) + "); one block per frame t - t_c = k tau', k = -1..5\n";
   std::string outline = "# the sphere's outline per frame: r/d, z/d\n";
-  char buf[160];
-  const double d = 2 * run.a;
   for (const Frame& f : run.frames) {
-    const int nz = int(run.zf.size()) - 1, nr = int(run.rf.size()) - 1;
-    for (int i = 0; i < nz; ++i) {
-      const double z = 0.5 * (run.zf[i] + run.zf[i + 1]);
-      if (z > z_hi * d) break;
-      for (int j = 0; j < nr; ++j) {
-        const double r = 0.5 * (run.rf[j] + run.rf[j + 1]);
-        if (r > r_hi * d) break;
-        std::snprintf(buf, sizeof buf, "%.5g %.5g %.5g\n", r / d, z / d, f.omega(i, j) * d / run.u0);
-        dat += buf;
-      }
-      dat += "\n";
-    }
-    dat += "\n";
-    for (int q = 0; q <= 40; ++q) {
-      const double th = std::numbers::pi * (-0.5 + q / 40.0);
-      std::snprintf(buf, sizeof buf, "%.5g %.5g\n", run.a * std::cos(th) / d, (f.zc + run.a * std::sin(th)) / d);
-      outline += buf;
-    }
-    outline += "\n\n";
+    dat += contour_block(run.geo, f, 2 * run.geo.a / run.u0, r_hi, z_hi, false);
+    outline += outline_block(run.geo, f, false);
   }
   const fs::path dir = ctx.figure_dir();
   ensure_directory(dir);
   write_file_atomic(dir / "vortex_eames_dalziel.dat", dat);
   write_file_atomic(dir / "vortex_eames_dalziel_outline.dat", outline);
-  std::string gp = "# bouncekit verify cfd-vortex-eames-dalziel: the paper's Fig. 24 (data written by the check)\n"
-                   "set terminal pngcairo size 1600,900 font ',10'\nset output 'vortex_eames_dalziel.png'\n"
-                   "set palette defined (-1 '#2040c0', -0.1 '#b0c0ff', 0 'white', 0.1 '#ffb0b0', 1 '#c02020')\n";
-  std::snprintf(buf, sizeof buf, "set cbrange [%g:%g]\n", -clip, clip);
-  gp += buf;
-  gp += "set view map\nset pm3d map corners2color c1\nset size ratio -1\nunset key\n"
-        "set xrange [0:" + fmt_g(r_hi) + "]\nset yrange [0:" + fmt_g(z_hi) + "]\n"
-        "set xlabel 'r / d'\nset ylabel 'z / d'\nset cblabel '{/Symbol w} d / U'\n"
-        "set multiplot layout 2,4 title 'Sphere stopping at a wall, Re 850 (paper Fig. 24): vorticity at t - t_c = k "
-        "d/U, d/h = " + std::to_string(run.per_d) + "'\n";
+  std::string gp = "# bouncekit verify cfd-vortex-eames-dalziel: the paper's Fig. 24 (data written by the check)\n" +
+                   contour_preamble("vortex_eames_dalziel.png", "1600,900", clip, 0, r_hi, z_hi, "{/Symbol w} d / U") +
+                   "set multiplot layout 2,4 title 'Sphere stopping at a wall, Re 850 (paper Fig. 24): vorticity at t "
+                   "- t_c = k d/U, d/h = " + std::to_string(run.per_d) + "'\n";
   for (std::size_t n = 0; n < run.frames.size(); ++n) {
-    const std::string idx = std::to_string(n);
-    gp += "set title 't - t_c = " + std::to_string(run.frames[n].k) + " d/U'\n";
-    gp += "splot 'vortex_eames_dalziel.dat' index " + idx + " using 1:2:(($3 > " + fmt_g(clip) + ") ? " + fmt_g(clip) +
-          " : ($3 < -" + fmt_g(clip) + ") ? -" + fmt_g(clip) + " : $3) with pm3d, "
-          "'vortex_eames_dalziel_outline.dat' index " + idx + " using 1:2:(0) with lines lc rgb 'black' lw 2\n";
+    gp += "set title 't - t_c = " + fmt_g(run.frames[n].k) + " d/U'\n";
+    gp += contour_splot("vortex_eames_dalziel.dat", "vortex_eames_dalziel_outline.dat", {int(n)}, clip);
   }
   gp += "unset multiplot\n";
   write_file_atomic(dir / "vortex_eames_dalziel.gp", gp);
@@ -273,7 +191,7 @@ CheckResult check_cfd_vortex_eames_dalziel(const CheckContext& ctx) {
   const double u0 = run.u0;
 
   // The stop and after it.
-  const double d = 2 * run.a;
+  const double d = 2 * run.geo.a;
   double u_after = 0, moved_after = 0;
   for (std::size_t k = 0; k < run.t.size(); ++k)
     if (run.t[k] > run.t_c + 1e-9 * run.dt) {
@@ -294,9 +212,7 @@ CheckResult check_cfd_vortex_eames_dalziel(const CheckContext& ctx) {
     return res;
   }
   // The primary sign: that of the wake's circulation above the sphere's centre at -tau'.
-  auto above = [zc = before->zc](double z, double) { return z > zc; };
-  const double gneg = blob(run, *before, -1, above).circulation, gpos = blob(run, *before, +1, above).circulation;
-  const double s = gneg > gpos ? -1.0 : 1.0;
+  const double s = primary_sign(run.geo, *before);
   res.items.push_back({"sign of the primary (wake) vorticity", s, -1, 0, Compare::abs,
                        "omega = du_r/dz - du_z/dr of a sphere moving to -z: negative"});
 
@@ -306,11 +222,11 @@ CheckResult check_cfd_vortex_eames_dalziel(const CheckContext& ctx) {
   // at 0, 0.40 at tau', 0.34 at 2 tau'.
   auto shell_ratio = [&](int k) {
     const Frame& f = *frame(run, k);
-    const Blob sec = blob(run, f, -s, upper_shell(run, f)), pri = blob(run, f, s, upper_shell(run, f));
-    res.items.push_back({"k = " + std::to_string(k) + ": secondary, primary circulation in the upper shell / U d",
+    const Blob sec = blob(run.geo, f, -s, upper_shell(run, f)), pri = blob(run.geo, f, s, upper_shell(run, f));
+    res.items.push_back({"k = " + fmt_g(k) + ": secondary, primary circulation in the upper shell / U d",
                          sec.circulation / (u0 * d), pri.circulation / (u0 * d), NAN, Compare::report,
                          "measured; expected column: the primary's"});
-    res.items.push_back({"k = " + std::to_string(k) + ": secondary peak omega d/U in the shell", sec.peak * d / u0,
+    res.items.push_back({"k = " + fmt_g(k) + ": secondary peak omega d/U in the shell", sec.peak * d / u0,
                          NAN, NAN, Compare::report, "grid-dependent (a boundary layer): reported"});
     return sec.circulation / pri.circulation;
   };
@@ -328,7 +244,7 @@ CheckResult check_cfd_vortex_eames_dalziel(const CheckContext& ctx) {
   std::vector<Blob> core;
   for (const Frame& f : run.frames) {
     core.push_back(primary_core(run, f, s));
-    res.items.push_back({"k = " + std::to_string(f.k) + ": primary core z/d, r/d", core.back().z / d,
+    res.items.push_back({"k = " + fmt_g(f.k) + ": primary core z/d, r/d", core.back().z / d,
                          core.back().r / d, NAN, Compare::report,
                          "the extremum > 0.1 d from the sphere and wall; peak omega d/U " +
                              fmt_g(core.back().peak * d / u0, 4)});
@@ -347,11 +263,11 @@ CheckResult check_cfd_vortex_eames_dalziel(const CheckContext& ctx) {
   for (int k : {-1, 0}) {
     const Frame* fc = frame(coarse, k);
     const Frame* ff = frame(run, k);
-    if (!fc || !ff) throw NumericalError("cfd-vortex-eames-dalziel: frame " + std::to_string(k) + " missing");
+    if (!fc || !ff) throw NumericalError("cfd-vortex-eames-dalziel: frame " + fmt_g(k) + " missing");
     auto ab_f = [zc = ff->zc](double z, double) { return z > zc; };
     auto ab_c = [zc = fc->zc](double z, double) { return z > zc; };
-    const double gf = blob(run, *ff, s, ab_f).circulation, gc = blob(coarse, *fc, s, ab_c).circulation;
-    res.items.push_back({"k = " + std::to_string(k) + ": wake circulation, grid change d/h " +
+    const double gf = blob(run.geo, *ff, s, ab_f).circulation, gc = blob(coarse.geo, *fc, s, ab_c).circulation;
+    res.items.push_back({"k = " + fmt_g(k) + ": wake circulation, grid change d/h " +
                              std::to_string(coarse.per_d) + " -> " + std::to_string(run.per_d),
                          gf / gc - 1, 0, 0.05, Compare::abs,
                          "measured -1.5% (k = -1), -1.7% (k = 0) for d/h 12 -> 16; 5%, three times it "

@@ -119,5 +119,6 @@ CheckResult check_cfd_vs_reduced_lowre(const CheckContext&);
 CheckResult check_cfd_roughness_slope(const CheckContext&);
 CheckResult check_cfd_legendre_beta(const CheckContext&);
 CheckResult check_cfd_vortex_eames_dalziel(const CheckContext&);
+CheckResult check_cfd_vortex_falling(const CheckContext&);
 
 }  // namespace bouncekit::verify

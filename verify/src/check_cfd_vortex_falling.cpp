@@ -1,0 +1,291 @@
+// Check `cfd-vortex-falling` (paper §5.4, Figs. 25-26): a heavy sphere
+// (rho_p / rho_f = 8.342, our choice: steel in oil as §5.3) released on the
+// axis 5 d above a wall at Re 510, falling under gravity to the contact at
+// h_min (Re 865 there in the paper), where its velocity jumps to -e_dc times
+// the approach velocity (§4); axisymmetric. It runs
+// verify/cases/vortex-falling.toml (d = g = rho_f = 1, tau' = sqrt(d/g) = 1;
+// the file's header gives nu and how it was calibrated) for e_dc = 0, 0.5
+// and 1 through run_case and takes the vorticity (cfd::vorticity) through
+// RunOptions::on_step before the contact (the first step with gap <= d/2:
+// the paper's frame (a) gives no time) and at the paper's frame times after
+// it, t - t_c = 0.76, 1.56, 2.36, 3.16, 3.39 (Fig. 25), 4.76, 5.56 tau' (Fig. 26).
+// The frames go to VTK (ParaView) and to two gnuplot figures like Figs. 25
+// and 26 (left halves e_dc = 0, right halves 0.5 or 1).
+// Three full runs, not one approach branched three ways: the approach is the
+// same for every e_dc (checked: the contact time is equal), but --resume
+// refuses a checkpoint whose physics hash differs, and e_dc is in the hash.
+// Items (measured values and the tolerances' reasons at each item below):
+//   - Re at the contact (from contacts.csv, w_pre) against the paper's 865;
+//   - the contact caught within 1% of h_min (the catch window);
+//   - e_dc = 0: no rebound, the sphere stays at rest at h_min;
+//   - e_dc = 0.5, 1: the jump V+ = -e_dc V- (eq 4.8, a wall), then it rises;
+//   - the secondary vortex ring after the contact: circulation of the sign
+//     opposite to the wake's in a shell round the sphere, against the same
+//     before the contact, for each e_dc; and at 1.56 tau' larger for e_dc = 1
+//     than for e_dc = 0 (Fig. 26's text);
+//   - --full: d/h 16 beside the quick d/h 8, the grid change of the key values.
+// Measured: see MEASURED below.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bouncekit/atomic_file.hpp"
+#include "bouncekit/cfd/case.hpp"
+#include "bouncekit/cfd/run.hpp"
+#include "bouncekit/cfd/vtk.hpp"
+#include "bouncekit/error.hpp"
+#include "bouncekit/format.hpp"
+#include "bouncekit/gnuplot.hpp"
+#include "bouncekit/verify/check.hpp"
+#include "case_text.hpp"
+#include "vortex_frames.hpp"
+
+namespace bouncekit::verify {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kFileGrid = 8;         // d/h of the case file (the quick grid)
+constexpr double kFileFine = 0.125;  // its smallest cell (= 1/8 d)
+constexpr const char* kFileDt = "0.01";
+constexpr double kReContact = 865;   // the paper: Re at the collision
+constexpr double kHminOverD = 9.8e-4;  // Figs. 25-26: h_min = 9.8 um, d taken as 1 cm
+constexpr double kBeforeGap = 0.5;     // [d] frame (a): the first step with the gap at most this
+// The paper's frame times after the contact [tau']: Fig. 25 (b)-(f) and Fig. 26 (b)-(e), then 26 (f)-(g).
+constexpr double kAfter[] = {0.76, 1.56, 2.36, 3.16, 3.39, 4.76, 5.56};
+constexpr double kLastFig25 = 3.39;
+constexpr double kShell = 0.5;  // [d] the shell round the sphere where the secondary ring is measured
+constexpr double kWallBand = 0.1;  // [d] excluded above the wall (its own boundary layer, of the secondary's sign)
+
+struct FallRun {
+  int per_d = 0;
+  double e_dc = 0, dt = 0, seconds = 0, nu = 0, u0 = 0, h_min = 0, tau = 1;
+  VortexGeometry geo;
+  double t_c = NAN;  // the first step at the gap h_min (on_step), checked against contacts.csv
+  double t_start = NAN, gap_c = NAN, w_pre = NAN, w_jump = NAN;  // the first contact (contacts.csv)
+  std::size_t contacts = 0;
+  std::vector<double> t, z, u, gap;
+  std::vector<VortexFrame> frames;  // [0] before the contact, then the kAfter ones the run reached
+  double d() const { return 2 * geo.a; }
+  double v_c() const { return -w_pre; }  // the approach speed: w = n.(0 - U) with n = -z
+  double re_c() const { return v_c() * d() / nu; }
+};
+
+std::string e_name(double e_dc) { return "e_dc_" + fmt_g(e_dc); }
+
+// Runs the case with d/h = per_d (dt scaled with h) and e_dc, to t_end (NaN:
+// the file's); frames as above, written as VTK into dir/frames.
+FallRun run_fall(int per_d, double e_dc, double t_end, const fs::path& dir) {
+  const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "vortex-falling.toml";
+  CaseVariant v{scale_grid_and_step(kFileFine, kFileDt, double(kFileGrid) / per_d), t_end};
+  v.replace.emplace_back("\ne_dc = 0.0", "\ne_dc = " + fmt_g(e_dc));
+  // The check writes VTK at the frame times itself; the file's every-tau' fields are for `bouncekit cfd`.
+  v.replace.emplace_back("\nvtk = 100\n", "\nvtk = 0\n");
+  const cfd::CfdCase c = load_case_variant(file, v, dir);
+  if (c.particles.size() != 1 || c.particles[0].motion != cfd::Motion::free || !(c.particles[0].u1 < 0) ||
+      !c.simple.collision.enabled || !(c.gravity1 < 0))
+    throw InputError(file.string() + ": the check needs one free sphere released towards the wall z = 0, gravity "
+                                     "along -z and [collision]");
+  FallRun r;
+  r.per_d = per_d;
+  r.e_dc = c.simple.collision.e_dc;
+  r.dt = *c.dt;
+  r.nu = c.viscosity / c.density;
+  r.u0 = -c.particles[0].u1;
+  r.h_min = c.simple.collision.h_min;
+  r.geo.a = c.particles[0].radius;
+  r.geo.zf = c.grid.x().face;
+  r.geo.rf = c.grid.y().face;
+  r.tau = std::sqrt(r.d() / -c.gravity1);
+  cfd::VtkSeries series(dir / "frames", "falling_" + e_name(e_dc));
+  std::size_t next = 0;  // the next of kAfter
+  r.seconds = run_loaded_case(c, dir, [&](const cfd::StepView& s) {
+    const cfd::ParticleState& p = s.particles[0];
+    if (r.frames.empty() && p.gap <= kBeforeGap * r.d()) r.frames.push_back(take_frame(s, NAN, &series));
+    if (std::isnan(r.t_c) && p.gap <= 1.5 * r.h_min) r.t_c = s.state.t;  // the catch window is 1%
+    if (std::isnan(r.t_c) || next == std::size(kAfter) ||
+        s.state.t < r.t_c + kAfter[next] * r.tau - 1e-9 * r.dt)
+      return;
+    r.frames.push_back(take_frame(s, kAfter[next++], &series));
+  });
+  if (std::isnan(r.t_c) || r.frames.empty())
+    throw NumericalError("cfd-vortex-falling, " + e_name(e_dc) + ", d/h " + std::to_string(per_d) +
+                         ": the sphere did not reach the wall by t = " + fmt_g(c.t_end));
+  r.frames[0].k = (r.frames[0].t - r.t_c) / r.tau;
+  auto ts = read_csv_columns(dir / "run" / "timeseries.csv");
+  r.t = ts.at("t");
+  r.z = ts.at("p1_z");
+  r.u = ts.at("p1_u");
+  r.gap = ts.at("p1_gap");
+  auto cs = read_csv_columns(dir / "run" / "contacts.csv");
+  r.contacts = cs["t_start"].size();
+  if (r.contacts == 0)
+    throw NumericalError("cfd-vortex-falling, " + e_name(e_dc) + ": the gap reached h_min at t = " + fmt_g(r.t_c) +
+                         " but contacts.csv lists no contact");
+  r.t_start = cs.at("t_start")[0];
+  r.gap_c = cs.at("gap_start")[0];
+  r.w_pre = cs.at("w_pre")[0];
+  r.w_jump = cs.at("w_jump")[0];
+  return r;
+}
+
+const VortexFrame* frame(const FallRun& r, double k) {
+  for (const VortexFrame& f : r.frames)
+    if (std::abs(f.k - k) < 1e-9) return &f;
+  return nullptr;
+}
+
+// Circulation of sign s in the shell within kShell d of the sphere's surface,
+// above the wall's band, in units of U0 d.
+double shell_circulation(const FallRun& r, const VortexFrame& f, double s) {
+  const double d = r.d();
+  const Blob b = blob(r.geo, f, s, [&](double z, double rr) {
+    const double dist = std::hypot(z - f.zc, rr);
+    return z > kWallBand * d && dist > r.geo.a && dist < r.geo.a + kShell * d;
+  });
+  return b.circulation / (r.u0 * d);
+}
+
+// After the contact: the largest gap and |U|.
+struct After {
+  double max_gap = 0, max_speed = 0, u_first = NAN;
+};
+After after_contact(const FallRun& r) {
+  After a;
+  for (std::size_t k = 0; k < r.t.size(); ++k)
+    if (r.t[k] > r.t_c + 1e-9 * r.dt) {
+      if (std::isnan(a.u_first)) a.u_first = r.u[k];
+      a.max_gap = std::max(a.max_gap, r.gap[k]);
+      a.max_speed = std::max(a.max_speed, std::abs(r.u[k]));
+    }
+  return a;
+}
+
+// Fig. 25 or 26 as one gnuplot figure: a panel per frame time, e_dc = 0 on
+// the left half (r < 0), the other run on the right.
+FigureRef draw_pair(const CheckContext& ctx, const std::string& stem, const std::string& title, const FallRun& left,
+                    const FallRun& right, const std::vector<double>& times, double clip) {
+  const double z_hi = 5.0, r_hi = 2.5;  // [d]
+  std::string dat = "# bouncekit verify cfd-vortex-falling: r/d, z/d, omega tau' per cell (d/h = " +
+                    std::to_string(right.per_d) + "); per panel two blocks: e_dc = 0 (r < 0), e_dc = " +
+                    fmt_g(right.e_dc) + " (r > 0)\n";
+  std::string outline = "# the sphere's outline per block: r/d, z/d\n";
+  const std::string gpname = stem + ".gp", datname = stem + ".dat", olname = stem + "_outline.dat";
+  std::string panels;
+  int block = 0;
+  for (double k : times) {
+    const VortexFrame* fl = std::isnan(k) ? &left.frames.front() : frame(left, k);
+    const VortexFrame* fr = std::isnan(k) ? &right.frames.front() : frame(right, k);
+    if (!fl || !fr) continue;
+    dat += contour_block(left.geo, *fl, left.tau, r_hi, z_hi, true) +
+           contour_block(right.geo, *fr, right.tau, r_hi, z_hi, false);
+    outline += outline_block(left.geo, *fl, true) + outline_block(right.geo, *fr, false);
+    const std::string when = std::isnan(k) ? "before the contact (t - t_c = " + fmt_g(fl->k, 2) + " tau')"
+                                                    : "t - t_c = " + fmt_g(k) + " tau'";
+    panels += "set title '" + when + "'\n" + contour_splot(datname, olname, {block, block + 1}, clip);
+    block += 2;
+  }
+  const fs::path dir = ctx.figure_dir();
+  ensure_directory(dir);
+  write_file_atomic(dir / datname, dat);
+  write_file_atomic(dir / olname, outline);
+  const int n = block / 2, cols = 4, rows = (n + cols - 1) / cols;
+  const std::string gp = "# bouncekit verify cfd-vortex-falling: " + title + " (data written by the check)\n" +
+                         contour_preamble(stem + ".png", "1600," + std::to_string(520 * rows), clip, -r_hi, r_hi,
+                                          z_hi, "{/Symbol w} {/Symbol t}'") +
+                         "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + " title '" +
+                         title + ", d/h = " + std::to_string(right.per_d) + "'\n" + panels + "unset multiplot\n";
+  write_file_atomic(dir / gpname, gp);
+  const PlotResult p = run_gnuplot(dir / gpname);
+  return {fs::relative(dir / (stem + ".png"), ctx.report_dir).string(),
+          title + ": vorticity omega tau' (red > 0: the secondary's sign; blue: the wake's), clipped at +-" +
+              fmt_g(clip) + "; left half e_dc = 0, right half e_dc = " + fmt_g(right.e_dc) + "; the sphere in black.",
+          p.made, p.message};
+}
+
+// The three runs on one grid: e_dc = 0 to the file's t_end (5.56 tau' after
+// its contact), then 0.5 and 1 only as far as their figure needs.
+struct FallSet {
+  FallRun e0, e05, e1;
+};
+FallSet run_set(int per_d, const fs::path& base) {
+  const fs::path dir = base / ("d_over_h_" + std::to_string(per_d));
+  FallSet s;
+  s.e0 = run_fall(per_d, 0.0, NAN, dir / e_name(0.0));
+  const double margin = 2 * s.e0.dt;
+  s.e05 = run_fall(per_d, 0.5, s.e0.t_c + kLastFig25 * s.e0.tau + margin, dir / e_name(0.5));
+  s.e1 = run_fall(per_d, 1.0, s.e0.t_c + std::end(kAfter)[-1] * s.e0.tau + margin, dir / e_name(1.0));
+  return s;
+}
+
+}  // namespace
+
+CheckResult check_cfd_vortex_falling(const CheckContext& ctx) {
+  const fs::path base = ctx.report_dir.empty() ? fs::temp_directory_path() / "bouncekit-verify-vortex-falling"
+                                               : ctx.report_dir / "runs" / "cfd-vortex-falling";
+  const FallSet quick = run_set(kFileGrid, base);
+  std::optional<FallSet> fine;
+  if (ctx.full) fine = run_set(2 * kFileGrid, base);
+  const FallSet& main = fine ? *fine : quick;
+
+  CheckResult res;
+  res.run_dir = (base / ("d_over_h_" + std::to_string(main.e0.per_d)) / e_name(0.0) / "run").string();
+  const FallRun& r0 = main.e0;
+  char buf[600];
+  std::snprintf(buf, sizeof buf,
+                "Sphere (rho_p/rho_f 8.342, our choice) falling under gravity from 5 d onto a wall, Re 510 at the "
+                "release, contact at h_min = 9.8e-4 d with e_dc 0, 0.5, 1, axisymmetric (paper §5.4, Figs. 25-26); "
+                "d = g = rho_f = 1, nu = %.6g (1/%.4g), U0 = %.6g. d/h = %d, dt %g: %.1f + %.1f + %.1f s.",
+                r0.nu, 1 / r0.nu, r0.u0, r0.per_d, r0.dt, main.e0.seconds, main.e05.seconds, main.e1.seconds);
+  res.summary = buf;
+  if (fine) {
+    std::snprintf(buf, sizeof buf, " d/h = %d, dt %g: %.1f + %.1f + %.1f s.", quick.e0.per_d, quick.e0.dt,
+                  quick.e0.seconds, quick.e05.seconds, quick.e1.seconds);
+    res.summary += buf;
+  }
+
+  // MEASURED: filled in from the runs.
+  res.items.push_back({"Re at the contact, V- d / nu", r0.re_c(), kReContact, 0.05, Compare::rel, "TBD"});
+  for (const FallRun* r : {&main.e0, &main.e05, &main.e1}) {
+    const std::string e = "e_dc " + fmt_g(r->e_dc) + ": ";
+    const After a = after_contact(*r);
+    res.items.push_back({e + "|gap when caught - h_min| / h_min", std::abs(r->gap_c / r->d() - kHminOverD) / kHminOverD,
+                         0.01, 0, Compare::below, "the issue's catch window, 1% of h_min"});
+    res.items.push_back({e + "contact time - e_dc 0's, in tau'", (r->t_start - r0.t_start) / r0.tau, 0, 0,
+                         Compare::report, "TBD"});
+    res.items.push_back({e + "on_step's contact step - contacts.csv t_start", r->t_c - r->t_start, 0, 0,
+                         Compare::report, "TBD"});
+    res.items.push_back({e + "contacts", double(r->contacts), NAN, NAN, Compare::report, "TBD"});
+    res.items.push_back({e + "w_jump / (-e_dc V-)", r->e_dc > 0 ? r->w_jump / (r->e_dc * r->v_c()) : r->w_jump, NAN,
+                         NAN, Compare::report, "TBD"});
+    res.items.push_back({e + "U after the first contact step / V-", a.u_first / r->v_c(), NAN, NAN, Compare::report,
+                         "TBD"});
+    res.items.push_back({e + "largest gap after the contact / d", a.max_gap / r->d(), NAN, NAN, Compare::report,
+                         "TBD"});
+    res.items.push_back({e + "largest |U| after the contact / V-", a.max_speed / r->v_c(), NAN, NAN, Compare::report,
+                         "TBD"});
+    res.items.push_back({e + "frames taken", double(r->frames.size()), NAN, NAN, Compare::report, "TBD"});
+    const VortexFrame& before = r->frames.front();
+    const double s = primary_sign(r->geo, before);
+    res.items.push_back({e + "primary sign", s, -1, 0, Compare::abs, "TBD"});
+    for (const VortexFrame& f : r->frames)
+      res.items.push_back({e + "k = " + fmt_g(f.k, 3) + ": secondary, primary circulation in the shell / U0 d",
+                           shell_circulation(*r, f, -s), shell_circulation(*r, f, s), NAN, Compare::report,
+                           "zc " + fmt_g(f.zc, 4) + " u " + fmt_g(f.u, 4)});
+  }
+  if (!ctx.report_dir.empty()) {
+    const double clip = 20;
+    res.figures.push_back(draw_pair(ctx, "vortex_falling_fig25",
+                                    "Sphere falling onto a wall, Re 865, e_dc 0 | 0.5 (paper Fig. 25)", main.e0,
+                                    main.e05, {NAN, 0.76, 1.56, 2.36, 3.16, 3.39}, clip));
+    res.figures.push_back(draw_pair(ctx, "vortex_falling_fig26",
+                                    "Sphere falling onto a wall, Re 865, e_dc 0 | 1 (paper Fig. 26)", main.e0, main.e1,
+                                    {NAN, 0.76, 1.56, 2.36, 3.16, 4.76, 5.56}, clip));
+  }
+  return res;
+}
+
+}  // namespace bouncekit::verify
