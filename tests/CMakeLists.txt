@@ -63,6 +63,8 @@ bouncekit_test(unit.cfd_prescribed_stop SOURCE unit/test_cfd_prescribed_stop.cpp
 bouncekit_test(unit.verify_run_checks SOURCE unit/test_verify_run_checks.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 bouncekit_test(unit.verify_case_text SOURCE unit/test_verify_case_text.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
+bouncekit_test(unit.verify_vortex_frames SOURCE unit/test_verify_vortex_frames.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
+target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
 bouncekit_test(unit.cfd_collision SOURCE unit/test_cfd_collision.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core TIMEOUT 300)
 bouncekit_test(unit.cfd_poiseuille SOURCE unit/test_cfd_poiseuille.cpp LABELS unit LIBS bouncekit_verify bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_viscous_pressure SOURCE unit/test_cfd_viscous_pressure.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)

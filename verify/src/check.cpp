@@ -147,7 +147,7 @@ const std::vector<Check>& all_checks() {
         {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3},
         {"cfd-sphere-wall-bounce", 38}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9},
         {"cfd-dkt-uhlmann", 92},       {"cfd-singh2003", 50},   {"cfd-vs-reduced-lowre", 30}, {"cfd-roughness-slope", 70}, {"cfd-legendre-beta", 70},
-        {"cfd-dkt-glowinski", 60},     {"cfd-vortex-eames-dalziel", 136}};
+        {"cfd-dkt-glowinski", 60},     {"cfd-vortex-eames-dalziel", 136}, {"cfd-vortex-falling", 62}};
     for (Check& c : v)
       for (const auto& [name, s] : cost)
         if (c.name == name) c.cost_s = s;

@@ -67,6 +67,8 @@ struct FallRun {
   double t_c = NAN;  // the first step at the gap h_min (on_step), checked against contacts.csv
   double t_start = NAN, gap_c = NAN, w_pre = NAN, w_jump = NAN;  // the first contact (contacts.csv)
   std::size_t contacts = 0;
+  double active_at_end = NAN;  // the first contact still active at t_end (1) or not (0)
+  double rho_ratio = 0;        // rho_p / rho_f
   std::vector<double> t, z, u, gap;
   std::vector<VortexFrame> frames;  // [0] before the contact, then the kAfter ones the run reached
   double d() const { return 2 * geo.a; }
@@ -95,6 +97,7 @@ FallRun run_fall(int per_d, double e_dc, double t_end, const fs::path& dir) {
   r.dt = *c.dt;
   r.nu = c.viscosity / c.density;
   r.u0 = -c.particles[0].u1;
+  r.rho_ratio = c.particles[0].density / c.density;
   r.h_min = c.simple.collision.h_min;
   r.geo.a = c.particles[0].radius;
   r.geo.zf = c.grid.x().face;
@@ -129,6 +132,7 @@ FallRun run_fall(int per_d, double e_dc, double t_end, const fs::path& dir) {
   r.gap_c = cs.at("gap_start")[0];
   r.w_pre = cs.at("w_pre")[0];
   r.w_jump = cs.at("w_jump")[0];
+  r.active_at_end = cs.at("active")[0];
   return r;
 }
 
@@ -168,6 +172,8 @@ After after_contact(const FallRun& r) {
 // the left half (r < 0), the other run on the right.
 FigureRef draw_pair(const CheckContext& ctx, const std::string& stem, const std::string& title, const FallRun& left,
                     const FallRun& right, const std::vector<double>& times, double clip) {
+  const std::string gp_title = "Sphere falling onto a wall, Re 865, e_{dc} 0 (left) | " + fmt_g(right.e_dc) +
+                               " (right): paper Fig. " + (right.e_dc == 0.5 ? "25" : "26");
   const double z_hi = 5.0, r_hi = 2.5;  // [d]
   std::string dat = "# bouncekit verify cfd-vortex-falling: r/d, z/d, omega tau' per cell (d/h = " +
                     std::to_string(right.per_d) + "); per panel two blocks: e_dc = 0 (r < 0), e_dc = " +
@@ -183,8 +189,9 @@ FigureRef draw_pair(const CheckContext& ctx, const std::string& stem, const std:
     dat += contour_block(left.geo, *fl, left.tau, r_hi, z_hi, true) +
            contour_block(right.geo, *fr, right.tau, r_hi, z_hi, false);
     outline += outline_block(left.geo, *fl, true) + outline_block(right.geo, *fr, false);
-    const std::string when = std::isnan(k) ? "before the contact (t - t_c = " + fmt_g(fl->k, 2) + " tau')"
-                                                    : "t - t_c = " + fmt_g(k) + " tau'";
+    // gnuplot titles: no primes (the strings are single-quoted); tau' = (d/g)^{1/2}.
+    const std::string when = std::isnan(k) ? "before the contact, t - t_c = " + fmt_g(fl->k, 2) + " (d/g)^{1/2}"
+                                           : "t - t_c = " + fmt_g(k) + " (d/g)^{1/2}";
     panels += "set title '" + when + "'\n" + contour_splot(datname, olname, {block, block + 1}, clip);
     block += 2;
   }
@@ -195,9 +202,9 @@ FigureRef draw_pair(const CheckContext& ctx, const std::string& stem, const std:
   const int n = block / 2, cols = 4, rows = (n + cols - 1) / cols;
   const std::string gp = "# bouncekit verify cfd-vortex-falling: " + title + " (data written by the check)\n" +
                          contour_preamble(stem + ".png", "1600," + std::to_string(520 * rows), clip, -r_hi, r_hi,
-                                          z_hi, "{/Symbol w} {/Symbol t}'") +
+                                          z_hi, "{/Symbol w} (d/g)^{1/2}") +
                          "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + " title '" +
-                         title + ", d/h = " + std::to_string(right.per_d) + "'\n" + panels + "unset multiplot\n";
+                         gp_title + ", d/h = " + std::to_string(right.per_d) + "'\n" + panels + "unset multiplot\n";
   write_file_atomic(dir / gpname, gp);
   const PlotResult p = run_gnuplot(dir / gpname);
   return {fs::relative(dir / (stem + ".png"), ctx.report_dir).string(),
@@ -247,35 +254,103 @@ CheckResult check_cfd_vortex_falling(const CheckContext& ctx) {
     res.summary += buf;
   }
 
-  // MEASURED: filled in from the runs.
-  res.items.push_back({"Re at the contact, V- d / nu", r0.re_c(), kReContact, 0.05, Compare::rel, "TBD"});
+  // Re at the contact. nu was calibrated once on d/h 16 (the case file's
+  // header): 862.0 there (-0.35%); this grid reads 837.4 at d/h 8 (-3.2%).
+  // 5%: the d/h 8 -> 16 change (+2.9%) and what d/h 16 may still move (its
+  // 12 -> 16 change was +1.3%, measured at nu = 1/302), plus the calibration's 0.35%.
+  res.items.push_back({"Re at the contact, V- d / nu (d/h " + std::to_string(r0.per_d) + ")", r0.re_c(), kReContact,
+                       0.05, Compare::rel,
+                       "the paper's 865; measured 837.4 (d/h 8), 862.0 (d/h 16, nu calibrated there); 5%: the grid "
+                       "change 8 -> 16 (+2.9%) and the remaining mesh dependence"});
+  std::vector<double> secondary_156;  // per e_dc: the secondary circulation at 1.56 tau'
   for (const FallRun* r : {&main.e0, &main.e05, &main.e1}) {
     const std::string e = "e_dc " + fmt_g(r->e_dc) + ": ";
     const After a = after_contact(*r);
     res.items.push_back({e + "|gap when caught - h_min| / h_min", std::abs(r->gap_c / r->d() - kHminOverD) / kHminOverD,
-                         0.01, 0, Compare::below, "the issue's catch window, 1% of h_min"});
+                         0.01, 0, Compare::below, "the issue's catch window, 1% of h_min (measured 0.48% at d/h 8)"});
     res.items.push_back({e + "contact time - e_dc 0's, in tau'", (r->t_start - r0.t_start) / r0.tau, 0, 0,
-                         Compare::report, "TBD"});
-    res.items.push_back({e + "on_step's contact step - contacts.csv t_start", r->t_c - r->t_start, 0, 0,
-                         Compare::report, "TBD"});
-    res.items.push_back({e + "contacts", double(r->contacts), NAN, NAN, Compare::report, "TBD"});
-    res.items.push_back({e + "w_jump / (-e_dc V-)", r->e_dc > 0 ? r->w_jump / (r->e_dc * r->v_c()) : r->w_jump, NAN,
-                         NAN, Compare::report, "TBD"});
-    res.items.push_back({e + "U after the first contact step / V-", a.u_first / r->v_c(), NAN, NAN, Compare::report,
-                         "TBD"});
-    res.items.push_back({e + "largest gap after the contact / d", a.max_gap / r->d(), NAN, NAN, Compare::report,
-                         "TBD"});
-    res.items.push_back({e + "largest |U| after the contact / V-", a.max_speed / r->v_c(), NAN, NAN, Compare::report,
-                         "TBD"});
-    res.items.push_back({e + "frames taken", double(r->frames.size()), NAN, NAN, Compare::report, "TBD"});
+                         Compare::abs, "the approach does not see e_dc: the same steps, bit for bit"});
+    res.items.push_back({e + "contact step seen by the frames - contacts.csv t_start", r->t_c - r->t_start, 0, 0,
+                         Compare::abs, "the frames are timed from the solver's own contact: the same step"});
+    if (r->e_dc == 0) {
+      // Fig. 25/26 left halves: the sphere stays on the wall.
+      res.items.push_back({e + "contacts, and still active at the end", double(r->contacts) + r->active_at_end, 2, 0,
+                           Compare::abs, "one contact (1) that lasts to t_end (+1): no rebound"});
+      res.items.push_back({e + "largest gap after the contact - gap caught, / d", (a.max_gap - r->gap_c) / r->d(), 0,
+                           1e-12, Compare::abs, "it stays at h_min: round-off (measured 0)"});
+      res.items.push_back({e + "largest |U| after the contact / V-", a.max_speed / r->v_c(), 0, 1e-12, Compare::abs,
+                           "at rest: round-off (measured 9e-20)"});
+    } else {
+      res.items.push_back({e + "jump / (-e_dc V-) - 1", r->w_jump / (r->e_dc * r->v_c()) - 1, 0, 1e-12, Compare::abs,
+                           "eq 4.8 for a wall, V+ = -e_dc V-: round-off"});
+      res.items.push_back({e + "U after the contact step / (e_dc V-) - 1", a.u_first / (r->e_dc * r->v_c()) - 1, 0,
+                           1e-12, Compare::abs, "the sphere leaves the wall upwards at e_dc V-: round-off"});
+      // Then it rises: the height reached against the drag-free one,
+      // (e_dc V-)^2 / (2 g'), g' = (rho_p - rho_f) g / (rho_p + rho_f / 2).
+      const double gp = (r->rho_ratio - 1) / (r->rho_ratio + 0.5) / (r->tau * r->tau / r->d());
+      const double ballistic = std::pow(r->e_dc * r->v_c(), 2) / (2 * gp);
+      const double rise = (a.max_gap - r->gap_c) / ballistic;
+      res.items.push_back({e + "rebound height / drag-free (e_dc V-)^2 / (2 g')", rise, 0.35, 0, Compare::above,
+                           "it rises: measured 0.70 (e_dc 0.5), 0.65 (1) at d/h 8; 0.35, half of the smaller"});
+      res.items.push_back({e + "the same, at most 1", rise, 1, 0, Compare::below,
+                           "drag only takes energy away (the drag-free height is reached only in vacuum)"});
+      res.items.push_back({e + "rebound height / d", (a.max_gap - r->gap_c) / r->d(), NAN, NAN, Compare::report,
+                           "the largest gap after the first contact"});
+    }
+    const std::size_t want = r->e_dc == 0.5 ? 6 : 8;  // Fig. 25 needs 3.39 tau', Fig. 26 5.56 tau' after the contact
+    res.items.push_back({e + "frames taken", double(r->frames.size()), double(want), 0, Compare::abs,
+                         "before the contact and each of the paper's times this run reaches"});
+    if (r->frames.size() != want) continue;
     const VortexFrame& before = r->frames.front();
     const double s = primary_sign(r->geo, before);
-    res.items.push_back({e + "primary sign", s, -1, 0, Compare::abs, "TBD"});
+    res.items.push_back({e + "sign of the primary (wake) vorticity", s, -1, 0, Compare::abs,
+                         "omega = du_r/dz - du_z/dr of a sphere moving to -z: negative"});
     for (const VortexFrame& f : r->frames)
-      res.items.push_back({e + "k = " + fmt_g(f.k, 3) + ": secondary, primary circulation in the shell / U0 d",
+      res.items.push_back({e + "t - t_c = " + fmt_g(f.k, 3) + " tau': secondary, primary circulation in the shell / U0 d",
                            shell_circulation(*r, f, -s), shell_circulation(*r, f, s), NAN, Compare::report,
-                           "zc " + fmt_g(f.zc, 4) + " u " + fmt_g(f.u, 4)});
+                           "measured; expected column: the primary's. Sphere at z/d " + fmt_g(f.zc / r->d(), 4) +
+                               ", U " + fmt_g(f.u / r->u0, 3) + " U0"});
+    // The secondary ring forms after the contact (Figs. 25b, 26b): its
+    // circulation round the sphere at 0.76 tau' over the same before the
+    // contact. Measured (d/h 8): 17 (e_dc 0), 46 (0.5), 89 (1); 5, under a
+    // third of the smallest, fails if the contact raises none (before: 0.021 U0 d).
+    const double ratio = shell_circulation(*r, r->frames[1], -s) / shell_circulation(*r, before, -s);
+    res.items.push_back({e + "secondary circulation in the shell at 0.76 tau' / before the contact", ratio, 5, 0,
+                         Compare::above, "the secondary ring forms (Fig. 25b, 26b): measured 17, 46, 89 (e_dc 0, 0.5, "
+                                         "1; d/h 8); 5"});
+    secondary_156.push_back(shell_circulation(*r, *frame(*r, 1.56), -s));
   }
+  // Fig. 26's text: at 1.56 tau' (c) the secondary vortex for e_dc = 1 is
+  // larger than in Fig. 25. Measured (d/h 8): 1.08 U0 d against 0.305
+  // (e_dc 0: 3.5x) and 0.380 (e_dc 0.5: 2.8x); thresholds half of those.
+  if (secondary_156.size() == 3) {
+    res.items.push_back({"secondary circulation at 1.56 tau': e_dc 1 / e_dc 0", secondary_156[2] / secondary_156[0],
+                         1.75, 0, Compare::above, "Fig. 26c against 25c (left): larger; measured 3.5 (d/h 8), 1.75 half"});
+    res.items.push_back({"secondary circulation at 1.56 tau': e_dc 1 / e_dc 0.5", secondary_156[2] / secondary_156[1],
+                         1.4, 0, Compare::above, "Fig. 26c against 25c (right): larger; measured 2.8 (d/h 8), 1.4 half"});
+  }
+  if (fine) {
+    // The mesh dependence of the key values, d/h 8 -> 16 (reported).
+    res.items.push_back({"grid change of Re at the contact, d/h 8 -> 16", fine->e0.re_c() / quick.e0.re_c() - 1, NAN,
+                         NAN, Compare::report, "measured +2.9% while calibrating"});
+    for (const auto& [q, f] : {std::pair{&quick.e05, &fine->e05}, std::pair{&quick.e1, &fine->e1}}) {
+      const double hq = after_contact(*q).max_gap - q->gap_c, hf = after_contact(*f).max_gap - f->gap_c;
+      res.items.push_back({"grid change of the rebound height, e_dc " + fmt_g(q->e_dc) + ", d/h 8 -> 16", hf / hq - 1,
+                           NAN, NAN, Compare::report, "d/h 16: " + fmt_g(hf / f->d(), 4) + " d"});
+    }
+    for (const auto& [q, f] : {std::pair{&quick.e0, &fine->e0}, std::pair{&quick.e1, &fine->e1}}) {
+      const VortexFrame *fq = frame(*q, 1.56), *ff = frame(*f, 1.56);
+      if (!fq || !ff) continue;
+      res.items.push_back({"grid change of the secondary circulation at 1.56 tau', e_dc " + fmt_g(q->e_dc) +
+                               ", d/h 8 -> 16",
+                           shell_circulation(*f, *ff, 1) / shell_circulation(*q, *fq, 1) - 1, NAN, NAN,
+                           Compare::report, "d/h 16: " + fmt_g(shell_circulation(*f, *ff, 1), 4) + " U0 d"});
+    }
+  }
+  res.notes.push_back("rho_p / rho_f = 8.342 (steel in oil, as §5.3) and d = 1 cm (for h_min) are our choices: the "
+                      "paper gives neither. nu is set so that Re is 865 at the contact (case file header).");
+  res.notes.push_back("Three full runs: the approach is identical for every e_dc (checked), but --resume refuses a "
+                      "checkpoint of another physics hash and e_dc is in it, so it is not branched.");
   if (!ctx.report_dir.empty()) {
     const double clip = 20;
     res.figures.push_back(draw_pair(ctx, "vortex_falling_fig25",
