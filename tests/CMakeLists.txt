@@ -102,7 +102,8 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # The costliest checks run only inside validation.report below, which runs
 # every check once: cfd-settling-cylinder (~265 s of one core; 400 s under
 # ctest -j2 as its own test), cfd-vortex-eames-dalziel (~110 s),
-# cfd-roughness-slope and cfd-legendre-beta (~70 s each). Run as their own
+# cfd-roughness-slope and cfd-legendre-beta (~70 s each), cfd-vortex-falling
+# (~62 s: three runs, e_dc 0, 0.5, 1). Run as their own
 # tests as well they would push the suite past 15 minutes on 2 cores.
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).

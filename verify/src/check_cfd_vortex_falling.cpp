@@ -22,9 +22,23 @@
 //   - the secondary vortex ring after the contact: circulation of the sign
 //     opposite to the wake's in a shell round the sphere, against the same
 //     before the contact, for each e_dc; and at 1.56 tau' larger for e_dc = 1
-//     than for e_dc = 0 (Fig. 26's text);
+//     than for e_dc = 0 and 0.5 (Fig. 26's text, against both halves of Fig. 25);
 //   - --full: d/h 16 beside the quick d/h 8, the grid change of the key values.
-// Measured: see MEASURED below.
+// Measured (quick: d/h 8, 95 x 48 cells, dt 0.01; 801 + 566 + 783 steps,
+// 48 s of one core alone, 62 s (125 s wall) beside another solver): contact
+// at t_c 2.238, Re 837.4 (-3.2% from 865), caught at 0.48% of h_min; e_dc 0
+// at rest after it (|U| 9e-20 V-); the jump exact; rebound 0.64 d (e_dc 0.5)
+// and 2.37 d (1), 0.70 and 0.65 of the drag-free height; secondary
+// circulation 0.021 U0 d before the contact, 0.36 / 0.95 / 1.85 at 0.76 tau'
+// and 0.31 / 0.38 / 1.08 at 1.56 tau' (e_dc 0 / 0.5 / 1).
+// --full (adds d/h 16, 163 x 80 cells, dt 0.005; 375 s of one core, 520 s
+// wall beside another solver, measured 2026-12-15): every item passes. Re
+// 862.0 (-0.35%), caught at 0.87% of h_min, rebound 0.72 d and 2.72 d (0.75,
+// 0.70 of drag-free), secondary ratios 11 / 22 / 37, e_dc 1 over 0 and 0.5 at
+// 1.56 tau' 4.3 and 2.4. Grid change d/h 8 -> 16: Re at the contact +2.9%,
+// rebound height +14% (e_dc 0.5), +15% (1), secondary circulation at 1.56
+// tau' +14% (e_dc 0), +40% (1): the rings are not grid-converged at d/h 8,
+// which is why their items are ratios with wide margins, not values.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -267,7 +281,7 @@ CheckResult check_cfd_vortex_falling(const CheckContext& ctx) {
     const std::string e = "e_dc " + fmt_g(r->e_dc) + ": ";
     const After a = after_contact(*r);
     res.items.push_back({e + "|gap when caught - h_min| / h_min", std::abs(r->gap_c / r->d() - kHminOverD) / kHminOverD,
-                         0.01, 0, Compare::below, "the issue's catch window, 1% of h_min (measured 0.48% at d/h 8)"});
+                         0.01, 0, Compare::below, "the issue's catch window, 1% of h_min (measured 0.48% at d/h 8, 0.87% at d/h 16)"});
     res.items.push_back({e + "contact time - e_dc 0's, in tau'", (r->t_start - r0.t_start) / r0.tau, 0, 0,
                          Compare::abs, "the approach does not see e_dc: the same steps, bit for bit"});
     res.items.push_back({e + "contact step seen by the frames - contacts.csv t_start", r->t_c - r->t_start, 0, 0,
@@ -291,7 +305,8 @@ CheckResult check_cfd_vortex_falling(const CheckContext& ctx) {
       const double ballistic = std::pow(r->e_dc * r->v_c(), 2) / (2 * gp);
       const double rise = (a.max_gap - r->gap_c) / ballistic;
       res.items.push_back({e + "rebound height / drag-free (e_dc V-)^2 / (2 g')", rise, 0.35, 0, Compare::above,
-                           "it rises: measured 0.70 (e_dc 0.5), 0.65 (1) at d/h 8; 0.35, half of the smaller"});
+                           "it rises: measured 0.70 (e_dc 0.5), 0.65 (1) at d/h 8, 0.75, 0.70 at d/h 16; 0.35, half of "
+                       "the smallest"});
       res.items.push_back({e + "the same, at most 1", rise, 1, 0, Compare::below,
                            "drag only takes energy away (the drag-free height is reached only in vacuum)"});
       res.items.push_back({e + "rebound height / d", (a.max_gap - r->gap_c) / r->d(), NAN, NAN, Compare::report,
@@ -312,39 +327,45 @@ CheckResult check_cfd_vortex_falling(const CheckContext& ctx) {
                                ", U " + fmt_g(f.u / r->u0, 3) + " U0"});
     // The secondary ring forms after the contact (Figs. 25b, 26b): its
     // circulation round the sphere at 0.76 tau' over the same before the
-    // contact. Measured (d/h 8): 17 (e_dc 0), 46 (0.5), 89 (1); 5, under a
-    // third of the smallest, fails if the contact raises none (before: 0.021 U0 d).
+    // contact. Measured: 17 (e_dc 0), 46 (0.5), 89 (1) at d/h 8; 11, 22, 37 at
+    // d/h 16 (before: 0.021, 0.067 U0 d, the sphere's rear separation); 5,
+    // under half of the smallest, fails if the contact raises none.
     const double ratio = shell_circulation(*r, r->frames[1], -s) / shell_circulation(*r, before, -s);
     res.items.push_back({e + "secondary circulation in the shell at 0.76 tau' / before the contact", ratio, 5, 0,
                          Compare::above, "the secondary ring forms (Fig. 25b, 26b): measured 17, 46, 89 (e_dc 0, 0.5, "
-                                         "1; d/h 8); 5"});
+                                         "1; d/h 8), 11, 22, 37 (d/h 16); 5"});
     secondary_156.push_back(shell_circulation(*r, *frame(*r, 1.56), -s));
   }
   // Fig. 26's text: at 1.56 tau' (c) the secondary vortex for e_dc = 1 is
   // larger than in Fig. 25. Measured (d/h 8): 1.08 U0 d against 0.305
-  // (e_dc 0: 3.5x) and 0.380 (e_dc 0.5: 2.8x); thresholds half of those.
+  // (e_dc 0: 3.5x) and 0.380 (e_dc 0.5: 2.8x); d/h 16: 4.3x, 2.4x. The
+  // thresholds, half of the d/h 8 ratios, are above 1 (the paper's "larger").
   if (secondary_156.size() == 3) {
     res.items.push_back({"secondary circulation at 1.56 tau': e_dc 1 / e_dc 0", secondary_156[2] / secondary_156[0],
-                         1.75, 0, Compare::above, "Fig. 26c against 25c (left): larger; measured 3.5 (d/h 8), 1.75 half"});
+                         1.75, 0, Compare::above, "Fig. 26c against 25c (left): larger; measured 3.5 (d/h 8), 4.3 (16); 1.75, half"});
     res.items.push_back({"secondary circulation at 1.56 tau': e_dc 1 / e_dc 0.5", secondary_156[2] / secondary_156[1],
-                         1.4, 0, Compare::above, "Fig. 26c against 25c (right): larger; measured 2.8 (d/h 8), 1.4 half"});
+                         1.4, 0, Compare::above, "Fig. 26c against 25c (right): larger; measured 2.8 (d/h 8), 2.4 (16); 1.4, half"});
   }
   if (fine) {
     // The mesh dependence of the key values, d/h 8 -> 16 (reported).
     res.items.push_back({"grid change of Re at the contact, d/h 8 -> 16", fine->e0.re_c() / quick.e0.re_c() - 1, NAN,
-                         NAN, Compare::report, "measured +2.9% while calibrating"});
+                         NAN, Compare::report, "measured +2.9% (2026-12-15)"});
     for (const auto& [q, f] : {std::pair{&quick.e05, &fine->e05}, std::pair{&quick.e1, &fine->e1}}) {
       const double hq = after_contact(*q).max_gap - q->gap_c, hf = after_contact(*f).max_gap - f->gap_c;
       res.items.push_back({"grid change of the rebound height, e_dc " + fmt_g(q->e_dc) + ", d/h 8 -> 16", hf / hq - 1,
-                           NAN, NAN, Compare::report, "d/h 16: " + fmt_g(hf / f->d(), 4) + " d"});
+                           NAN, NAN, Compare::report,
+                           "measured +14%, +15% (e_dc 0.5, 1); d/h 16: " + fmt_g(hf / f->d(), 4) + " d"});
     }
+    // The secondary's sign is +1 (the wake's is -1, an item above).
     for (const auto& [q, f] : {std::pair{&quick.e0, &fine->e0}, std::pair{&quick.e1, &fine->e1}}) {
       const VortexFrame *fq = frame(*q, 1.56), *ff = frame(*f, 1.56);
       if (!fq || !ff) continue;
       res.items.push_back({"grid change of the secondary circulation at 1.56 tau', e_dc " + fmt_g(q->e_dc) +
                                ", d/h 8 -> 16",
                            shell_circulation(*f, *ff, 1) / shell_circulation(*q, *fq, 1) - 1, NAN, NAN,
-                           Compare::report, "d/h 16: " + fmt_g(shell_circulation(*f, *ff, 1), 4) + " U0 d"});
+                           Compare::report,
+                           "measured +14%, +40% (e_dc 0, 1): the rings are not grid-converged at d/h 8; d/h 16: " +
+                               fmt_g(shell_circulation(*f, *ff, 1), 4) + " U0 d"});
     }
   }
   res.notes.push_back("rho_p / rho_f = 8.342 (steel in oil, as §5.3) and d = 1 cm (for h_min) are our choices: the "
