@@ -63,6 +63,8 @@ bouncekit_test(unit.cfd_prescribed_stop SOURCE unit/test_cfd_prescribed_stop.cpp
 bouncekit_test(unit.verify_run_checks SOURCE unit/test_verify_run_checks.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 bouncekit_test(unit.verify_case_text SOURCE unit/test_verify_case_text.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
+bouncekit_test(unit.verify_vortex_frames SOURCE unit/test_verify_vortex_frames.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
+target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
 bouncekit_test(unit.cfd_collision SOURCE unit/test_cfd_collision.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core TIMEOUT 300)
 bouncekit_test(unit.cfd_poiseuille SOURCE unit/test_cfd_poiseuille.cpp LABELS unit LIBS bouncekit_verify bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_viscous_pressure SOURCE unit/test_cfd_viscous_pressure.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
@@ -100,7 +102,8 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # The costliest checks run only inside validation.report below, which runs
 # every check once: cfd-settling-cylinder (~265 s of one core; 400 s under
 # ctest -j2 as its own test), cfd-vortex-eames-dalziel (~110 s),
-# cfd-roughness-slope and cfd-legendre-beta (~46 s each). Run as their own
+# cfd-roughness-slope and cfd-legendre-beta (~46 s each), cfd-vortex-falling
+# (~62 s: three runs, e_dc 0, 0.5, 1). Run as their own
 # tests as well they would push the suite past 15 minutes on 2 cores.
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
