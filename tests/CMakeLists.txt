@@ -103,34 +103,29 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # every check once: cfd-settling-cylinder (~265 s of one core; 400 s under
 # ctest -j2 as its own test), cfd-vortex-eames-dalziel (~110 s),
 # cfd-roughness-slope and cfd-legendre-beta (~46 s each), cfd-vortex-falling
-# (~62 s: three runs, e_dc 0, 0.5, 1). Run as their own
-# tests as well they would push the suite past 15 minutes on 2 cores.
+# (~62 s: three runs, e_dc 0, 0.5, 1), and since stop 11 the issue-3 checks
+# cfd-cylinder-re20/re40 (89 / 77 s in a fresh clone), cfd-sphere-wall-drag
+# (146 s) and cfd-feng-sedimentation (118 s). Run as their own tests as well,
+# they made the suite 844 s (fresh clone, stop 11) against the 15 minutes
+# allowed on 2 cores, and the report 821 s against its 900 s timeout.
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
 # Open checks (written, not passing yet; see verify/src/check.cpp) are not
-# listed: cfd-dkt-glowinski (Re_max 5.0% above the paper's).
+# listed: cfd-dkt-glowinski (Re_max +4.9% quick, 5-6% above the paper's converged).
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
               infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
-              cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-cylinder-re20 cfd-cylinder-re40 cfd-stokes-tube
-              cfd-sphere-wall-drag cfd-feng-sedimentation cfd-sphere-wall-bounce
+              cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-stokes-tube cfd-sphere-wall-bounce
               cfd-gondret-st27 cfd-gondret-st152 cfd-dkt-uhlmann cfd-singh2003 cfd-vs-reduced-lowre)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()
-# The cylinder checks march ~50k cells to a steady state: ~66 s of one core at
-# Re 40 when idle (measured), more under load.
-set_tests_properties(validation.verify.cfd-cylinder-re20 validation.verify.cfd-cylinder-re40 PROPERTIES TIMEOUT 400)
-# Five steady Stokes solves on two grids: 95 s of one core (measured).
-set_tests_properties(validation.verify.cfd-sphere-wall-drag PROPERTIES TIMEOUT 400)
-# A 6 s free fall on 15k cells and three steady held-disc runs: ~80 s (measured).
-set_tests_properties(validation.verify.cfd-feng-sedimentation PROPERTIES TIMEOUT 400)
 # Two bouncing-sphere runs, 3k and 12k cells: 38 s (measured).
 set_tests_properties(validation.verify.cfd-sphere-wall-bounce PROPERTIES TIMEOUT 300)
 # Two discs on 58k cells, 380 steps to just past the kiss: 92 s on a shared core (measured).
 set_tests_properties(validation.verify.cfd-dkt-uhlmann PROPERTIES TIMEOUT 400 COST 300)
 # Two discs on 29k cells, 290 steps: ~50 s on a shared core (measured).
 set_tests_properties(validation.verify.cfd-singh2003 PROPERTIES TIMEOUT 300)
-# A heavy sphere bouncing at Re 0.3 on 9k cells, 60 outer iterations per step: 30 s (measured).
+# A heavy sphere bouncing at Re 0.3 on 6k cells, 30 outer iterations per step: 19 s (measured).
 set_tests_properties(validation.verify.cfd-vs-reduced-lowre PROPERTIES TIMEOUT 300)
 # The report (the README's main job) is written and says every check passed.
 # It runs every check that is not open, on two workers (run_checks), the
