@@ -492,7 +492,6 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
     // another particle can leave one behind).
     const ParticleState& p = p_[k];
     const double R = p.spec.radius;
-    const bool axi = geometry_ == Geometry::axisymmetric;
     const bool out1 = !bc_.periodic1() && (p.c1 - R < lo1_ || p.c1 + R > hi1_);
     if (out1 || (!axi && (p.c2 - R < lo2_ || p.c2 + R > hi2_)))
       throw NumericalError("particle " + std::to_string(k + 1) + " at t = " + fmt_g(t) + ": leaves the domain (centre " +
