@@ -1,4 +1,4 @@
-// `bouncekit cfd CASE.toml --out DIR [--resume]`: a CFD run from a case file (cfd/run.hpp).
+// `bouncekit cfd CASE.toml --out DIR [--resume | --branch-from CHECKPOINT]`: a CFD run from a case file (cfd/run.hpp).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -14,7 +14,7 @@ namespace bouncekit::app {
 
 namespace {
 struct CfdOptions {
-  std::string case_file, out;
+  std::string case_file, out, branch_from;
   bool resume = false, quiet = false;
 };
 }  // namespace
@@ -25,12 +25,17 @@ Runner add_cfd(CLI::App& app) {
   cmd->add_option("case", o->case_file, "case file (TOML), e.g. verify/cases/cavity-re100.toml")->required();
   cmd->add_option("--out", o->out, "output directory (created if needed)")->required();
   cmd->add_flag("--resume", o->resume, "continue from DIR/checkpoint.bkc (same case; t_end/max_steps may grow)");
+  cmd->add_option("--branch-from", o->branch_from,
+                  "start from another run's checkpoint taken before any contact: the same case but for "
+                  "collision.h_min and collision.e_dc")
+      ->excludes(cmd->get_option("--resume"));
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   return [o] {
     const cfd::CfdCase c = cfd::load_case(o->case_file);
     cfd::RunOptions opt;
     opt.out = o->out;
     opt.resume = o->resume;
+    opt.branch_from = o->branch_from;
     opt.quiet = o->quiet;
     const cfd::RunResult r = cfd::run_case(c, opt);
     std::cout << "bouncekit cfd: " << r.steps << " steps, t = " << fmt_g(r.t)

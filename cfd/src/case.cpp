@@ -286,6 +286,11 @@ CfdCase load_case(const std::filesystem::path& file) {
   std::string canon;
   for (const auto& [k, v] : P) canon += k + "=" + v + "\n";
   c.physics_hash = fnv1a_hex(canon);
+  std::string branch_canon;
+  for (const auto& [k, v] : P)
+    if (k != "collision.h_min" && k != "collision.e_dc" && !k.starts_with("output."))
+      branch_canon += k + "=" + v + "\n";
+  c.branch_hash = fnv1a_hex(branch_canon);
   // Not hashed: where the run ends (so that a run can be extended by --resume).
   P.emplace_back("time.t_end", exact(c.t_end));
   P.emplace_back("time.max_steps", std::to_string(c.max_steps));

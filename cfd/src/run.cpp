@@ -92,6 +92,9 @@ struct Totals {
   double max_continuity = 0, continuity = 0, rate = 0, last_dt = 0;
   double s_momentum = 0, s_pressure = 0, s_rigidity = 0, s_io = 0, s_step = 0;
   bool converged = false;
+  // Over every step so far: the smallest gap and the largest particle speed
+  // (whether a run may branch with another h_min, RunOptions::branch_from).
+  double min_gap = std::numeric_limits<double>::infinity(), max_speed = 0;
 };
 
 void plot(const fs::path& dir, const std::string& units) {
@@ -164,17 +167,14 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   Totals tot;
   std::vector<double> step_seconds;  // this invocation's steps, for the median cost per step
   long resumed_from = -1;
-  if (opt.resume) {
-    if (!fs::exists(ckpt_file)) throw InputError(ckpt_file.string() + ": no checkpoint to resume from");
-    const Checkpoint k = Checkpoint::load(ckpt_file);
-    if (k.text("case_hash") != c.physics_hash)
-      throw InputError(ckpt_file.string() + ": written for another case (physics hash " + k.text("case_hash") +
-                       ", this case file " + c.physics_hash + "); only t_end and max_steps may change on --resume");
+  if (opt.resume && !opt.branch_from.empty()) throw InputError("--resume and --branch-from exclude each other");
+  // The state, totals and series of a checkpoint (of this run, or of the run branched from).
+  auto restore = [&](const Checkpoint& k, const fs::path& file) {
     const auto& u = k.array("u");
     const auto& v = k.array("v");
     const auto& p = k.array("p");
     if (u.size() != s.u.data().size() || v.size() != s.v.data().size() || p.size() != s.p.data().size())
-      throw InputError(ckpt_file.string() + ": field sizes do not match the grid");
+      throw InputError(file.string() + ": field sizes do not match the grid");
     s.u.data() = u;
     s.v.data() = v;
     s.p.data() = p;
@@ -182,14 +182,14 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     s.fy.data() = k.array("fy");
     if (np > 0) {
       const auto& a = k.array("particles");
-      if (a.size() != np * kParticleFields) throw InputError(ckpt_file.string() + ": particle state of the wrong size");
+      if (a.size() != np * kParticleFields) throw InputError(file.string() + ": particle state of the wrong size");
       std::vector<ParticleState> ps(solver.particles().particles());
       for (std::size_t q = 0; q < np; ++q) unpack(a.data() + q * kParticleFields, ps[q]);
       solver.restore_particles(ps, collisions ? unpack_contacts(k.array("contacts")) : std::vector<Contact>{});
     }
     if (frame.enabled()) {
       const auto& a = k.array("frame");
-      if (a.size() != 2) throw InputError(ckpt_file.string() + ": no moving-frame state");
+      if (a.size() != 2) throw InputError(file.string() + ": no moving-frame state");
       frame.restore(a[0], a[1]);
     }
     s.t = k.real("t");
@@ -206,7 +206,19 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     tot.s_rigidity = k.real("seconds_rigidity");
     tot.s_io = k.real("seconds_io");
     tot.s_step = k.real("seconds_step");
+    if (k.has("min_gap")) {
+      tot.min_gap = k.real("min_gap");
+      tot.max_speed = k.real("max_speed");
+    }
     ts.restore(k.array("timeseries"));
+  };
+  if (opt.resume) {
+    if (!fs::exists(ckpt_file)) throw InputError(ckpt_file.string() + ": no checkpoint to resume from");
+    const Checkpoint k = Checkpoint::load(ckpt_file);
+    if (k.text("case_hash") != c.physics_hash)
+      throw InputError(ckpt_file.string() + ": written for another case (physics hash " + k.text("case_hash") +
+                       ", this case file " + c.physics_hash + "); only t_end and max_steps may change on --resume");
+    restore(k, ckpt_file);
     const auto& ft = k.array("vtk_times");
     std::vector<std::pair<double, std::string>> frames;
     std::istringstream names(k.text("vtk_files"));
@@ -218,6 +230,43 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     vtk.restore(std::move(frames));
     resumed_from = s.step;
   }
+  // A branch: the parent's approach, then this case's contact parameters. Its
+  // VTK frames stay in the parent's directory; this run's start at the branch.
+  std::string branched;  // the parent, for the outputs
+  if (!opt.branch_from.empty()) {
+    const fs::path& from = opt.branch_from;
+    if (!fs::exists(from)) throw InputError(from.string() + ": no checkpoint to branch from");
+    if (fs::equivalent(from.parent_path().empty() ? fs::path(".") : from.parent_path(), opt.out))
+      throw InputError(from.string() + ": a branch writes to another directory than its parent's (--out)");
+    const Checkpoint k = Checkpoint::load(from);
+    if (!k.has("branch_hash"))
+      throw InputError(from.string() + ": written by an older bouncekit (no branch hash); rerun the parent");
+    if (k.text("branch_hash") != c.branch_hash)
+      throw InputError(from.string() + ": written for another case; a branch may change only collision.h_min, "
+                       "collision.e_dc and [output] (branch hash " + k.text("branch_hash") + ", this case file " +
+                       c.branch_hash + ")");
+    if (!collisions) throw InputError(from.string() + ": a branch changes the contact parameters: the case has no [collision]");
+    if (!k.array("contacts").empty())
+      throw InputError(from.string() + ": the parent run had a contact before its checkpoint; a branch must start "
+                       "before the first contact");
+    restore(k, from);
+    // Away from contact the step does not depend on h_min: contact_near and
+    // contact_time_step act within 2 dt of the largest speed plus two windows
+    // of h_min (particles.cpp). Twice that is kept, for the old and new h_min.
+    const CollisionSettings& col = c.simple.collision;
+    double r_min = std::numeric_limits<double>::infinity();
+    for (const auto& q : c.particles) r_min = std::min(r_min, q.radius);
+    const double h_old = k.real("h_min"), h_new = col.h_min;
+    CollisionSettings old = col;
+    old.h_min = h_old;
+    const double reach = 4 * (c.dt ? *c.dt : c.dt_max) * tot.max_speed + 4 * std::max(old.window(r_min), col.window(r_min));
+    if (!(tot.min_gap - std::max(h_old, h_new) > reach))
+      throw InputError(from.string() + ": branched too late: the smallest gap so far, " + fmt_g(tot.min_gap) +
+                       ", is within " + fmt_g(reach) + " (4 dt x the largest speed + 4 catch windows) of h_min " +
+                       fmt_g(std::max(h_old, h_new)) + "; take the parent's checkpoint earlier");
+    branched = from.string() + " (step " + std::to_string(s.step) + ", t = " + fmt_g(s.t) + ", h_min " +
+               fmt_g(h_old) + ", e_dc " + fmt_g(k.real("e_dc")) + ", physics hash " + k.text("case_hash") + ")";
+  }
 
   std::vector<std::string> comments{std::string("bouncekit ") + version_string() + ": bouncekit cfd " + c.file.string(),
                                     "case physics hash " + c.physics_hash + ", units " + c.units};
@@ -225,6 +274,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     std::string line = "parameters:";
     for (const auto& [k, v] : c.parameters) line += " " + k + "=" + v;
     comments.push_back(line);
+    if (!branched.empty()) comments.push_back("branched from " + branched);
   }
   comments.push_back("columns: t, dt, SIMPLE outer iterations, mass residual of the last predictor, continuity "
                      "residual after the step (both relative to u_ref), max |u^{n+1}-u^n|/dt, rigidity residual "
@@ -248,6 +298,11 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     const auto t0 = Clock::now();
     Checkpoint k;
     k.set("case_hash", c.physics_hash);
+    k.set("branch_hash", c.branch_hash);
+    k.set("h_min", c.simple.collision.h_min);
+    k.set("e_dc", c.simple.collision.e_dc);
+    k.set("min_gap", tot.min_gap);
+    k.set("max_speed", tot.max_speed);
     k.set("code_version", std::string(version_string()));
     k.set("u", s.u.data());
     k.set("v", s.v.data());
@@ -337,6 +392,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     j["unconverged_steps"] = tot.unconverged;
     j["cells"] = g.cells();
     j["resumed_from_step"] = resumed_from;
+    if (!branched.empty()) j["branched_from"] = branched;
     j["last_checkpoint_step"] = last_ckpt;
     j["timings_s"] = {{"momentum", tot.s_momentum},
                       {"pressure", tot.s_pressure},
@@ -464,6 +520,8 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     std::vector<double> row{s.t, dt, double(sr.outer), sr.mass_residual, sr.continuity, tot.rate, sr.rigidity};
     for (const ParticleState& qm : solver.particles().particles()) {
       const ParticleState q = frame.to_lab(qm);
+      tot.min_gap = std::min(tot.min_gap, q.gap);
+      tot.max_speed = std::max(tot.max_speed, std::hypot(qm.u1, qm.u2));
       row.insert(row.end(), {q.c1, q.c2, q.u1, q.u2, q.omega, q.f1, q.f2, q.torque, q.gap});
       if (collisions) row.push_back(q.contact_force);
     }

@@ -15,6 +15,9 @@
 //    buoyant weight.
 // 6. The same run checkpointed after the contact started and resumed: the
 //    contact records and the trajectory are bit-identical.
+// 7. A branch (RunOptions::branch_from) from a checkpoint before the contact,
+//    with another e_dc and h_min: bit-identical to the run made from the start;
+//    refused after a contact, too close to h_min, and for another case.
 #define BOOST_TEST_MODULE cfd_collision
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
@@ -130,7 +133,8 @@ namespace {
 
 // The case file with e_dc and t_end replaced (and a checkpoint interval, a step limit).
 fs::path bounce_case(const fs::path& dir, const std::string& name, double e_dc, double t_end, int checkpoint = 0,
-                     long max_steps = 100000) {
+                     long max_steps = 100000, const std::string& h_min = "3.02e-5",
+                     const std::string& viscosity = "0.1") {
   std::string text = test::read_text(fs::path(BOUNCEKIT_TEST_DATA_DIR) / ".." / "verify" / "cases" / "sphere-wall-bounce.toml");
   auto replace = [&](const std::string& from, const std::string& to) {
     const auto k = text.find(from);
@@ -140,6 +144,8 @@ fs::path bounce_case(const fs::path& dir, const std::string& name, double e_dc, 
   replace("\ne_dc = 0.97", "\ne_dc = " + std::to_string(e_dc));
   replace("\nt_end = 0.09", "\nt_end = " + std::to_string(t_end) + "\nmax_steps = " + std::to_string(max_steps));
   replace("timeseries = 1", "timeseries = 1\ncheckpoint = " + std::to_string(checkpoint));
+  replace("\nh_min = 3.02e-5", "\nh_min = " + h_min);
+  replace("\nviscosity = 0.1", "\nviscosity = " + viscosity);
   const fs::path f = dir / (name + ".toml");
   test::write_text(f, text);
   return f;
@@ -268,5 +274,54 @@ BOOST_AUTO_TEST_CASE(resume_after_contact_is_bit_identical) {
   for (std::size_t k = 0; k < ca.size(); ++k) {
     BOOST_TEST(ca[k].N_max == cb[k].N_max);
     BOOST_TEST(ca[k].t_start == cb[k].t_start);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(branch_before_contact_is_bit_identical) {
+  test::TempDir dir;
+  RunOptions o;
+  o.quiet = true;
+  constexpr int kAll = 1000000000;  // a checkpoint at the end only
+  // The parent stops at t = 0.03 (150 steps of 2e-4, the gap 0.13 cm), before
+  // its contact at 0.0360; the branch and the direct run use e_dc 0.5 and a
+  // roughness of 77 um (paper §5.3), so the contact comes earlier.
+  o.out = dir / "parent";
+  run_case(load_case(bounce_case(dir.path(), "parent", 0.97, 0.03, kAll)), o);
+  o.out = dir / "direct";
+  run_case(load_case(bounce_case(dir.path(), "direct", 0.5, 0.04, 0, 100000, "7.7e-3")), o);
+  o.out = dir / "branch";
+  o.branch_from = dir / "parent" / "checkpoint.bkc";
+  run_case(load_case(bounce_case(dir.path(), "branch", 0.5, 0.04, 0, 100000, "7.7e-3")), o);
+  const Series a = read_series(dir / "direct"), b = read_series(dir / "branch");
+  BOOST_REQUIRE(a.t.size() == b.t.size());
+  for (std::size_t k = 0; k < a.t.size(); ++k) {
+    BOOST_TEST(a.t[k] == b.t[k]);
+    BOOST_TEST(a.u[k] == b.u[k]);
+    BOOST_TEST(a.N[k] == b.N[k]);
+  }
+  const auto ca = read_contacts(dir / "direct"), cb = read_contacts(dir / "branch");
+  BOOST_REQUIRE(ca.size() == 1u);
+  BOOST_REQUIRE(cb.size() == 1u);
+  BOOST_TEST(ca[0].t_start == cb[0].t_start);
+  BOOST_TEST(cb[0].w_jump == -0.5 * cb[0].w_pre);
+  // Refused: another viscosity; a parent past its contact (t = 0.037); a
+  // parent stopped 1e-4 s before its contact (gap 2e-3 cm, within the 4 dt x
+  // 22 cm/s = 0.018 cm of reach).
+  o.out = dir / "other";
+  auto says = [](const char* what) {
+    return [what](const InputError& e) { return std::string(e.what()).find(what) != std::string::npos; };
+  };
+  BOOST_CHECK_EXCEPTION(
+      run_case(load_case(bounce_case(dir.path(), "other", 0.5, 0.04, 0, 100000, "7.7e-3", "0.11")), o), InputError,
+      says("may change only collision.h_min"));
+  for (const auto& [t_parent, why] : {std::pair{0.037, "had a contact"}, std::pair{0.0359, "branched too late"}}) {
+    RunOptions p;
+    p.quiet = true;
+    p.out = dir / "late";
+    fs::remove_all(p.out);
+    run_case(load_case(bounce_case(dir.path(), "late", 0.97, t_parent, kAll)), p);
+    o.out = dir / "refused";
+    o.branch_from = p.out / "checkpoint.bkc";
+    BOOST_CHECK_EXCEPTION(run_case(load_case(bounce_case(dir.path(), "refused", 0.5, 0.04)), o), InputError, says(why));
   }
 }

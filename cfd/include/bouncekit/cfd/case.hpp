@@ -65,6 +65,10 @@ struct CfdCase {
   // max_steps), so a run may be extended with --resume.
   std::vector<std::pair<std::string, std::string>> parameters;
   std::string physics_hash;  // FNV-1a 64 of the parameters, hex
+  // The same without collision.h_min, collision.e_dc and the output
+  // intervals (which do not change the solution): a run may branch
+  // from another's checkpoint taken before any contact (RunOptions::branch_from).
+  std::string branch_hash;
 
   explicit CfdCase(Grid g) : grid(std::move(g)) {}
 };

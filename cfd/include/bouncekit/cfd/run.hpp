@@ -53,6 +53,12 @@ struct StepView {
 struct RunOptions {
   std::filesystem::path out;
   bool resume = false;
+  // A checkpoint of another run of the same case but for the contact
+  // parameters (collision.h_min, collision.e_dc), written before any contact:
+  // this run starts from it (out must differ from its directory). Refused when
+  // a gap came within reach of the old or the new h_min (the approach would
+  // not have been the same). Not with resume.
+  std::filesystem::path branch_from;
   bool quiet = false;  // no progress output (tests)
   // Called after every completed step, after its outputs (checks that need
   // fields at chosen times). An exception thrown here ends the run.
