@@ -19,6 +19,7 @@ add_library(bouncekit_verify
   src/check_cfd_settling.cpp
   src/check_cfd_feng.cpp
   src/check_cfd_bounce.cpp
+  src/check_cfd_bounce_roughness.cpp
   src/check_cfd_dkt.cpp
   src/check_cfd_singh.cpp
   src/check_cfd_glowinski.cpp

@@ -444,7 +444,9 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     write_file_atomic(opt.out / "summary.json", j.dump(2) + "\n");
   };
 
+  bool stopped = false;  // by opt.stop_after
   auto done = [&] {
+    if (stopped) return true;
     if (tot.converged || s.step >= c.max_steps) return true;
     if (!c.steady) return s.t >= c.t_end - 1e-9 * dt_nominal;
     return c.t_end > 0 && s.t >= c.t_end;
@@ -533,7 +535,9 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       write_series();
       save_checkpoint();
     }
-    if (opt.on_step) opt.on_step(StepView{g, s, solver.particles().particles(), solver.particles().cell_fraction()});
+    const StepView view{g, s, solver.particles().particles(), solver.particles().cell_fraction()};
+    if (opt.on_step) opt.on_step(view);
+    if (opt.stop_after && opt.stop_after(view)) stopped = true;
     if (progress) {
       std::size_t done_now = 0;
       if (by_steps) {
@@ -561,7 +565,8 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     plot(opt.out, c.units);
     tot.s_io += since(t0);
   }
-  write_summary(c.steady && !tot.converged ? "not_converged" : "completed", "");
+  write_summary(stopped ? "stopped" : (c.steady && !tot.converged ? "not_converged" : "completed"),
+                stopped ? "stopped by its caller after step " + std::to_string(s.step) + ", t = " + fmt_g(s.t) : "");
 
   RunResult r;
   r.steps = s.step;

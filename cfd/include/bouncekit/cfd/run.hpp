@@ -63,6 +63,10 @@ struct RunOptions {
   // Called after every completed step, after its outputs (checks that need
   // fields at chosen times). An exception thrown here ends the run.
   std::function<void(const StepView&)> on_step;
+  // Called after on_step: true ends the run there as if t_end were reached
+  // (the end's checkpoint and outputs; summary status "stopped"). A parent
+  // for branch_from stops this way before its contact.
+  std::function<bool(const StepView&)> stop_after;
 };
 
 struct RunResult {
