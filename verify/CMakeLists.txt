@@ -20,6 +20,8 @@ add_library(bouncekit_verify
   src/check_cfd_feng.cpp
   src/check_cfd_bounce.cpp
   src/check_cfd_bounce_roughness.cpp
+  src/bounce_sweep.cpp
+  src/check_cfd_bounce_stokes.cpp
   src/check_cfd_dkt.cpp
   src/check_cfd_singh.cpp
   src/check_cfd_glowinski.cpp

@@ -18,6 +18,8 @@
 // 7. A branch (RunOptions::branch_from) from a checkpoint before the contact,
 //    with another e_dc and h_min: bit-identical to the run made from the start;
 //    refused after a contact, too close to h_min, and for another case.
+// 8. RunOptions::stop_after ends a run after the first step that meets it,
+//    with the end's checkpoint and the summary status "stopped".
 #define BOOST_TEST_MODULE cfd_collision
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
@@ -324,4 +326,19 @@ BOOST_AUTO_TEST_CASE(branch_before_contact_is_bit_identical) {
     o.branch_from = p.out / "checkpoint.bkc";
     BOOST_CHECK_EXCEPTION(run_case(load_case(bounce_case(dir.path(), "refused", 0.5, 0.04)), o), InputError, says(why));
   }
+}
+
+BOOST_AUTO_TEST_CASE(stop_after_ends_the_run_at_the_callers_condition) {
+  test::TempDir dir;
+  RunOptions o;
+  o.quiet = true;
+  o.out = dir / "run";
+  o.stop_after = [](const StepView& v) { return v.particles.at(0).gap < 0.1; };
+  run_case(load_case(bounce_case(dir.path(), "stop", 0.97, 0.05, 1000000000)), o);
+  const Series s = read_series(o.out);
+  BOOST_REQUIRE(s.gap.size() >= 2u);
+  BOOST_TEST(s.gap.back() < 0.1);
+  BOOST_TEST(s.gap[s.gap.size() - 2] >= 0.1);  // the first step below, not later
+  BOOST_TEST(fs::exists(o.out / "checkpoint.bkc"));
+  BOOST_TEST(test::read_text(o.out / "summary.json").find("\"status\": \"stopped\"") != std::string::npos);
 }

@@ -115,6 +115,8 @@ const std::vector<Check>& all_checks() {
        check_cfd_sphere_wall_bounce},
       {"cfd-bounce-roughness", "Sphere bouncing on a wall at St 58 and 301: eps(1 ms) against h_min 0.3-77 um, and Re 35 against Re 162 at St 301 (§5.3, Fig. 13)",
        check_cfd_bounce_roughness},
+      {"cfd-bounce-stokes", "Sphere bouncing on a wall, St 15-301 (viscosity swept) at three roughness heights: eps(1 ms) against St, beta against Legendre's 35 (§5.3, Figs. 19-21)",
+       check_cfd_bounce_stokes},
       {"cfd-gondret-st27", "Gondret et al. 2002 bouncing sphere, St 27: trajectory through the rebounds (§4)",
        check_cfd_gondret_st27},
       {"cfd-gondret-st152", "Gondret et al. 2002 bouncing sphere, St 152: trajectory through the rebounds (§4)",
@@ -147,7 +149,7 @@ const std::vector<Check>& all_checks() {
         {"cfd-settling-cylinder", 265}, {"cfd-sphere-wall-drag", 92}, {"cfd-feng-sedimentation", 71},
         {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
         {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3},
-        {"cfd-sphere-wall-bounce", 38}, {"cfd-bounce-roughness", 60}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9},
+        {"cfd-sphere-wall-bounce", 38}, {"cfd-bounce-roughness", 60}, {"cfd-bounce-stokes", 70}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9},
         {"cfd-dkt-uhlmann", 92},       {"cfd-singh2003", 50},   {"cfd-vs-reduced-lowre", 19}, {"cfd-roughness-slope", 46}, {"cfd-legendre-beta", 46},
         {"cfd-dkt-glowinski", 60},     {"cfd-vortex-eames-dalziel", 136}, {"cfd-vortex-falling", 62}};
     for (Check& c : v)

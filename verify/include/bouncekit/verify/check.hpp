@@ -111,6 +111,7 @@ CheckResult check_cfd_settling_cylinder(const CheckContext&);
 CheckResult check_cfd_feng_sedimentation(const CheckContext&);
 CheckResult check_cfd_sphere_wall_bounce(const CheckContext&);
 CheckResult check_cfd_bounce_roughness(const CheckContext&);
+CheckResult check_cfd_bounce_stokes(const CheckContext&);
 CheckResult check_cfd_gondret_st27(const CheckContext&);
 CheckResult check_cfd_gondret_st152(const CheckContext&);
 CheckResult check_cfd_dkt_uhlmann(const CheckContext&);

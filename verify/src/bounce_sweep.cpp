@@ -1,0 +1,159 @@
+// A roughness sweep of one parameter set from one approach (bounce_sweep.hpp).
+#include "bounce_sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "bouncekit/cfd/case.hpp"
+#include "bouncekit/cfd/run.hpp"
+#include "bouncekit/format.hpp"
+#include "bouncekit/reduced/dimensional.hpp"
+#include "bouncekit/reduced/sphere_wall.hpp"
+#include "case_text.hpp"
+
+namespace bouncekit::verify {
+
+namespace fs = std::filesystem;
+
+// The reduced model's e_dt(1 ms), released from rest as the CFD's sphere.
+double SetRuns::eps_model(double h_min) const {
+  reduced::DimensionalCase c;
+  c.rho_p = set.rho_p;
+  c.rho_f = kBounceRhoF;
+  c.mu = set.mu;
+  c.d = kBounceD;
+  c.g = kBounceG;
+  c.h0 = 0.6 - 0.5 * kBounceD;
+  c.h_min = h_min;
+  c.e_dc = kBounceEdc;
+  return reduced::simulate(c.nondimensional()).bounces.at(0).e_camera;
+}
+
+namespace {
+
+constexpr double kBranchGap = 0.025;  // cm: > 77 um + 4 dt V + 4 windows (run.cpp) at dt 1e-4, V 30 cm/s
+
+// The grid lines of the case file and the quick grid (cells 2x, dt 2x).
+const std::vector<std::pair<std::string, std::string>> kQuickGrid = {
+    {"segments = [{length = 0.2291, cells = 88, ratio = 1.04}, {length = 0.5959, cells = 63}, {length = 3.175, "
+     "cells = 38, ratio = 1.1}]",
+     "segments = [{length = 0.2319, cells = 45, ratio = 1.08}, {length = 0.5931, cells = 32}, {length = 3.175, "
+     "cells = 31, ratio = 1.1}]"},
+    {"segments = [{length = 0.2181, cells = 58, ratio = 1.04}, {length = 0.08185, cells = 9}, {length = 1.7, "
+     "cells = 31, ratio = 1.1}]",
+     "segments = [{length = 0.2266, cells = 30, ratio = 1.08}, {length = 0.07343, cells = 4}, {length = 1.7, "
+     "cells = 25, ratio = 1.1}]"},
+    {"\ndt = 5e-5\n", "\ndt = 1e-4\n"}};
+
+cfd::CfdCase load_variant(const ParameterSet& p, double h_min, bool full, const fs::path& dir) {
+  CaseVariant v;
+  if (!full) v.replace = kQuickGrid;
+  v.replace.push_back({"\ndensity = 7.8\n", "\ndensity = " + fmt_g(p.rho_p, 8) + "\n"});
+  v.replace.push_back({"\nviscosity = 0.1\n", "\nviscosity = " + fmt_g(p.mu, 8) + "\n"});
+  v.replace.push_back({"\nh_min = 3.02e-5\n", "\nh_min = " + fmt_g(h_min, 8) + "\n"});
+  v.t_end = 0.06;  // a bound: the runs stop 1.5 ms after their contact
+  return load_case_variant(fs::path(BOUNCEKIT_CASES_DIR) / "bounce-roughness.toml", v, dir);
+}
+
+}  // namespace
+
+SetRuns run_bounce_set(const ParameterSet& p, bool full, const fs::path& base) {
+  SetRuns s;
+  s.set = p;
+  const auto clock = [] { return std::chrono::steady_clock::now(); };
+  // The approach, stopped before any h_min's reach; its checkpoint is the branch point.
+  const fs::path adir = base / "approach";
+  cfd::CfdCase a = load_variant(p, p.h_min.front(), full, adir);
+  a.every_checkpoint = 1'000'000'000;  // written once, at the end
+  cfd::RunOptions ao;
+  ao.out = adir / "run";
+  ao.quiet = true;
+  ao.stop_after = [](const cfd::StepView& v) { return v.particles.at(0).gap < kBranchGap; };
+  fs::remove_all(ao.out);
+  auto t0 = clock();
+  cfd::run_case(a, ao);
+  s.approach_seconds = std::chrono::duration<double>(clock() - t0).count();
+  for (double h : p.h_min) {
+    char tag[32];
+    std::snprintf(tag, sizeof tag, "h_min_%.3gum", h * 1e4);
+    const fs::path dir = base / tag;
+    const cfd::CfdCase c = load_variant(p, h, full, dir);
+    cfd::RunOptions o;
+    o.out = dir / "run";
+    o.quiet = true;
+    o.branch_from = ao.out / "checkpoint.bkc";
+    double t_contact = NAN;
+    o.stop_after = [&](const cfd::StepView& v) {
+      if (std::isnan(t_contact) && v.particles.at(0).gap <= h * (1 + 2 * c.simple.collision.catch_fraction))
+        t_contact = v.state.t;
+      return v.state.t >= t_contact + 1.5e-3;
+    };
+    fs::remove_all(o.out);
+    t0 = clock();
+    cfd::run_case(c, o);
+    BranchRun b;
+    b.h_min = h;
+    b.seconds = std::chrono::duration<double>(clock() - t0).count();
+    auto ts = read_csv_columns(o.out / "timeseries.csv");
+    b.t = ts.at("t");
+    b.v = ts.at("p1_u");
+    auto cs = read_csv_columns(o.out / "contacts.csv");
+    b.contacts = cs["t_start"].size();
+    if (b.contacts > 0) {
+      b.t_c = cs.at("t_start")[0];
+      b.gap_c = cs.at("gap_start")[0];
+      b.v_c = -cs.at("w_pre")[0];  // the wall is below: w = n.(0 - U), n = -z
+      b.eps_1ms = interpolate_linear(b.t, b.v, b.t_c + 1e-3) / b.v_c;
+    }
+    if (s.runs.empty()) {  // the approach is the same in every branch
+      for (std::size_t k = 0; k < b.t.size() && !(b.t[k] > b.t_c); ++k) s.v_max = std::max(s.v_max, -b.v[k]);
+      s.t_branch = read_csv_columns(ao.out / "timeseries.csv").at("t").back();
+    }
+    s.runs.push_back(std::move(b));
+  }
+  s.re = kBounceRhoF * s.v_max * kBounceD / p.mu;
+  s.st = p.rho_p * s.v_max * kBounceD / (9 * p.mu);
+  s.st_star = (p.rho_p + kLegendreCm * kBounceRhoF) * s.v_max * kBounceD / (9 * p.mu);
+  return s;
+}
+
+const BranchRun& SetRuns::at(double h_min) const {
+  for (const BranchRun& b : runs)
+    if (b.h_min == h_min) return b;
+  throw std::logic_error("bounce set " + set.tag + ": no run at h_min " + fmt_g(h_min));
+}
+
+double SetRuns::worst_catch() const {
+  double w = 0;
+  for (const BranchRun& b : runs)
+    if (b.contacts > 0) w = std::max(w, std::abs(b.gap_c - b.h_min) / b.h_min);
+  return w;
+}
+
+std::size_t SetRuns::missing() const {
+  std::size_t n = 0;
+  for (const BranchRun& b : runs) n += b.contacts == 0;
+  return n;
+}
+
+std::string SetRuns::timings() const {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, " %s: approach %.1f s, branches at t = %.4f s,", set.tag.c_str(), approach_seconds,
+                t_branch);
+  std::string out = buf;
+  for (const BranchRun& b : runs) {
+    std::snprintf(buf, sizeof buf, " %.3g um %.1f s;", b.h_min * 1e4, b.seconds);
+    out += buf;
+  }
+  return out;
+}
+
+const char* bounce_grid_text(bool full) {
+  return full ? "0.0003 x 0.001 cm at the contact, d/h 32 around the path, dt 5e-5 (the case file)"
+              : "0.0006 x 0.002 cm at the contact, d/h 16 around the path, dt 1e-4";
+}
+
+}  // namespace bouncekit::verify

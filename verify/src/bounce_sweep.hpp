@@ -1,0 +1,52 @@
+#pragma once
+// The sphere of verify/cases/bounce-roughness.toml (d = 0.3 cm, released from
+// rest with its centre 0.6 cm above a wall, rho_f 0.935, e_dc 0.97,
+// axisymmetric) for one parameter set (rho_p, mu) and several roughness
+// heights: the approach runs once, stopped at a gap of kBranchGap, and every
+// h_min branches from its checkpoint (RunOptions::branch_from). Shared by the
+// checks cfd-bounce-roughness (Fig. 13) and cfd-bounce-stokes (Figs. 19-21).
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace bouncekit::verify {
+
+inline constexpr double kBounceRhoF = 0.935, kBounceD = 0.3, kBounceG = 981.0, kBounceEdc = 0.97;
+inline constexpr double kLegendreBeta = 35.0, kLegendreCm = 0.5;  // Legendre et al. 2006 (eqs 5.2-5.3)
+
+struct ParameterSet {
+  std::string tag;
+  double rho_p, mu, re_paper, st_paper;  // the paper's (or the target) approach Re and impact St
+  std::vector<double> h_min;             // cm
+};
+
+struct BranchRun {
+  double h_min = 0, t_c = NAN, gap_c = NAN, v_c = NAN, eps_1ms = NAN, seconds = 0;
+  std::size_t contacts = 0;
+  std::vector<double> t, v;
+};
+
+struct SetRuns {
+  ParameterSet set;
+  double v_max = 0, re = 0, st = 0, st_star = 0, approach_seconds = 0, t_branch = 0;
+  std::vector<BranchRun> runs;
+  // The reduced model's e_dt(1 ms) (eq 5.5), released from rest as the CFD's sphere.
+  double eps_model(double h_min) const;
+  const BranchRun& at(double h_min) const;  // the run at exactly this h_min
+  // Summary text: the approach's and each branch's wall time.
+  std::string timings() const;
+  // The worst |gap when caught - h_min| / h_min, and the runs without a contact.
+  double worst_catch() const;
+  std::size_t missing() const;
+};
+
+// Runs the set under base/<tag>/ on the case file's grid (full) or the quick
+// one (cells and dt 2x): approach/ then h_min_<um>um/ for each h_min.
+SetRuns run_bounce_set(const ParameterSet& p, bool full, const std::filesystem::path& base);
+
+// The grid and step of each mode, for the check summaries.
+const char* bounce_grid_text(bool full);
+
+}  // namespace bouncekit::verify
