@@ -11,9 +11,8 @@
 // it, t - t_c = 0.76, 1.56, 2.36, 3.16, 3.39 (Fig. 25), 4.76, 5.56 tau' (Fig. 26).
 // The frames go to VTK (ParaView) and to two gnuplot figures like Figs. 25
 // and 26 (left halves e_dc = 0, right halves 0.5 or 1).
-// Three full runs, not one approach branched three ways: the approach is the
-// same for every e_dc (checked: the contact time is equal), but --resume
-// refuses a checkpoint whose physics hash differs, and e_dc is in the hash.
+// One approach, stopped at a gap of 0.25 d after frame (a), and the three
+// e_dc runs branched from its checkpoint (RunOptions::branch_from).
 // Items (measured values and the tolerances' reasons at each item below):
 //   - Re at the contact (from contacts.csv, w_pre) against the paper's 865;
 //   - the contact caught within 1% of h_min (the catch window);
@@ -40,6 +39,7 @@
 // tau' +14% (e_dc 0), +40% (1): the rings are not grid-converged at d/h 8,
 // which is why their items are ratios with wide margins, not values.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -68,6 +68,8 @@ constexpr const char* kFileDt = "0.01";
 constexpr double kReContact = 865;   // the paper: Re at the collision
 constexpr double kHminOverD = 9.8e-4;  // Figs. 25-26: h_min = 9.8 um, d taken as 1 cm
 constexpr double kBeforeGap = 0.5;     // [d] frame (a): the first step with the gap at most this
+// [d] where the e_dc runs branch: below frame (a), above 4 dt V (0.1 d at d/h 8) + h_min (run.cpp's reach)
+constexpr double kBranchGap = 0.25;
 // The paper's frame times after the contact [tau']: Fig. 25 (b)-(f) and Fig. 26 (b)-(e), then 26 (f)-(g).
 constexpr double kAfter[] = {0.76, 1.56, 2.36, 3.16, 3.39, 4.76, 5.56};
 constexpr double kLastFig25 = 3.39;
@@ -92,19 +94,59 @@ struct FallRun {
 
 std::string e_name(double e_dc) { return "e_dc_" + fmt_g(e_dc); }
 
-// Runs the case with d/h = per_d (dt scaled with h) and e_dc, to t_end (NaN:
-// the file's); frames as above, written as VTK into dir/frames.
-FallRun run_fall(int per_d, double e_dc, double t_end, const fs::path& dir) {
+// The case with d/h = per_d (dt scaled with h) and e_dc, to t_end (NaN: the file's).
+cfd::CfdCase load_fall(int per_d, double e_dc, double t_end, const fs::path& dir) {
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "vortex-falling.toml";
   CaseVariant v{scale_grid_and_step(kFileFine, kFileDt, double(kFileGrid) / per_d), t_end};
   v.replace.emplace_back("\ne_dc = 0.0", "\ne_dc = " + fmt_g(e_dc));
   // The check writes VTK at the frame times itself; the file's every-tau' fields are for `bouncekit cfd`.
   v.replace.emplace_back("\nvtk = 100\n", "\nvtk = 0\n");
-  const cfd::CfdCase c = load_case_variant(file, v, dir);
+  cfd::CfdCase c = load_case_variant(file, v, dir);
   if (c.particles.size() != 1 || c.particles[0].motion != cfd::Motion::free || !(c.particles[0].u1 < 0) ||
       !c.simple.collision.enabled || !(c.gravity1 < 0))
     throw InputError(file.string() + ": the check needs one free sphere released towards the wall z = 0, gravity "
                                      "along -z and [collision]");
+  return c;
+}
+
+// The approach, the same for every e_dc: run to a gap of kBranchGap d (after
+// frame (a)), its end checkpoint the branch point of the three e_dc runs.
+struct Approach {
+  fs::path checkpoint;
+  VortexFrame before;
+  double seconds = 0;
+};
+Approach run_approach(int per_d, const fs::path& dir) {
+  cfd::CfdCase c = load_fall(per_d, 0.0, NAN, dir);
+  c.every_checkpoint = 1'000'000'000;  // written once, at the end
+  const double d = 2 * c.particles[0].radius;
+  cfd::VtkSeries series(dir / "frames", "falling_approach");
+  std::optional<VortexFrame> before;
+  cfd::RunOptions o;
+  o.out = dir / "run";
+  o.quiet = true;
+  o.on_step = [&](const cfd::StepView& s) {
+    if (!before && s.particles[0].gap <= kBeforeGap * d) before = take_frame(s, NAN, &series);
+  };
+  o.stop_after = [&](const cfd::StepView& s) { return s.particles[0].gap <= kBranchGap * d; };
+  fs::remove_all(o.out);
+  const auto t0 = std::chrono::steady_clock::now();
+  cfd::run_case(c, o);
+  Approach a;
+  a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!before || !fs::exists(o.out / "checkpoint.bkc"))
+    throw NumericalError("cfd-vortex-falling, d/h " + std::to_string(per_d) +
+                         ": the sphere did not come within " + fmt_g(kBranchGap) + " d of the wall by t = " +
+                         fmt_g(c.t_end));
+  a.before = *before;
+  a.checkpoint = o.out / "checkpoint.bkc";
+  return a;
+}
+
+// The run with e_dc branched from the approach, to t_end (NaN: the file's);
+// frames as above, written as VTK into dir/frames.
+FallRun run_fall(int per_d, double e_dc, double t_end, const Approach& ap, const fs::path& dir) {
+  const cfd::CfdCase c = load_fall(per_d, e_dc, t_end, dir);
   FallRun r;
   r.per_d = per_d;
   r.e_dc = c.simple.collision.e_dc;
@@ -117,18 +159,26 @@ FallRun run_fall(int per_d, double e_dc, double t_end, const fs::path& dir) {
   r.geo.zf = c.grid.x().face;
   r.geo.rf = c.grid.y().face;
   r.tau = std::sqrt(r.d() / -c.gravity1);
+  r.frames.push_back(ap.before);
   cfd::VtkSeries series(dir / "frames", "falling_" + e_name(e_dc));
   std::size_t next = 0;  // the next of kAfter
-  r.seconds = run_loaded_case(c, dir, [&](const cfd::StepView& s) {
+  cfd::RunOptions o;
+  o.out = dir / "run";
+  o.quiet = true;
+  o.branch_from = ap.checkpoint;
+  o.on_step = [&](const cfd::StepView& s) {
     const cfd::ParticleState& p = s.particles[0];
-    if (r.frames.empty() && p.gap <= kBeforeGap * r.d()) r.frames.push_back(take_frame(s, NAN, &series));
     if (std::isnan(r.t_c) && p.gap <= 1.5 * r.h_min) r.t_c = s.state.t;  // the catch window is 1%
     if (std::isnan(r.t_c) || next == std::size(kAfter) ||
         s.state.t < r.t_c + kAfter[next] * r.tau - 1e-9 * r.dt)
       return;
     r.frames.push_back(take_frame(s, kAfter[next++], &series));
-  });
-  if (std::isnan(r.t_c) || r.frames.empty())
+  };
+  fs::remove_all(o.out);
+  const auto t0 = std::chrono::steady_clock::now();
+  cfd::run_case(c, o);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (std::isnan(r.t_c))
     throw NumericalError("cfd-vortex-falling, " + e_name(e_dc) + ", d/h " + std::to_string(per_d) +
                          ": the sphere did not reach the wall by t = " + fmt_g(c.t_end));
   r.frames[0].k = (r.frames[0].t - r.t_c) / r.tau;
@@ -230,15 +280,17 @@ FigureRef draw_pair(const CheckContext& ctx, const std::string& stem, const std:
 // The three runs on one grid: e_dc = 0 to the file's t_end (5.56 tau' after
 // its contact), then 0.5 and 1 only as far as their figure needs.
 struct FallSet {
+  Approach approach;
   FallRun e0, e05, e1;
 };
 FallSet run_set(int per_d, const fs::path& base) {
   const fs::path dir = base / ("d_over_h_" + std::to_string(per_d));
   FallSet s;
-  s.e0 = run_fall(per_d, 0.0, NAN, dir / e_name(0.0));
+  s.approach = run_approach(per_d, dir / "approach");
+  s.e0 = run_fall(per_d, 0.0, NAN, s.approach, dir / e_name(0.0));
   const double margin = 2 * s.e0.dt;
-  s.e05 = run_fall(per_d, 0.5, s.e0.t_c + kLastFig25 * s.e0.tau + margin, dir / e_name(0.5));
-  s.e1 = run_fall(per_d, 1.0, s.e0.t_c + std::end(kAfter)[-1] * s.e0.tau + margin, dir / e_name(1.0));
+  s.e05 = run_fall(per_d, 0.5, s.e0.t_c + kLastFig25 * s.e0.tau + margin, s.approach, dir / e_name(0.5));
+  s.e1 = run_fall(per_d, 1.0, s.e0.t_c + std::end(kAfter)[-1] * s.e0.tau + margin, s.approach, dir / e_name(1.0));
   return s;
 }
 
@@ -259,12 +311,14 @@ CheckResult check_cfd_vortex_falling(const CheckContext& ctx) {
   std::snprintf(buf, sizeof buf,
                 "Sphere (rho_p/rho_f 8.342, our choice) falling under gravity from 5 d onto a wall, Re 510 at the "
                 "release, contact at h_min = 9.8e-4 d with e_dc 0, 0.5, 1, axisymmetric (paper §5.4, Figs. 25-26); "
-                "d = g = rho_f = 1, nu = %.6g (1/%.4g), U0 = %.6g. d/h = %d, dt %g: %.1f + %.1f + %.1f s.",
-                r0.nu, 1 / r0.nu, r0.u0, r0.per_d, r0.dt, main.e0.seconds, main.e05.seconds, main.e1.seconds);
+                "d = g = rho_f = 1, nu = %.6g (1/%.4g), U0 = %.6g. d/h = %d, dt %g: approach %.1f s, then e_dc 0 / "
+                "0.5 / 1 branched from it %.1f + %.1f + %.1f s.",
+                r0.nu, 1 / r0.nu, r0.u0, r0.per_d, r0.dt, main.approach.seconds, main.e0.seconds, main.e05.seconds,
+                main.e1.seconds);
   res.summary = buf;
   if (fine) {
-    std::snprintf(buf, sizeof buf, " d/h = %d, dt %g: %.1f + %.1f + %.1f s.", quick.e0.per_d, quick.e0.dt,
-                  quick.e0.seconds, quick.e05.seconds, quick.e1.seconds);
+    std::snprintf(buf, sizeof buf, " d/h = %d, dt %g: %.1f + %.1f + %.1f + %.1f s.", quick.e0.per_d, quick.e0.dt,
+                  quick.approach.seconds, quick.e0.seconds, quick.e05.seconds, quick.e1.seconds);
     res.summary += buf;
   }
 
@@ -283,7 +337,7 @@ CheckResult check_cfd_vortex_falling(const CheckContext& ctx) {
     res.items.push_back({e + "|gap when caught - h_min| / h_min", std::abs(r->gap_c / r->d() - kHminOverD) / kHminOverD,
                          0.01, 0, Compare::below, "the issue's catch window, 1% of h_min (measured 0.48% at d/h 8, 0.87% at d/h 16)"});
     res.items.push_back({e + "contact time - e_dc 0's, in tau'", (r->t_start - r0.t_start) / r0.tau, 0, 0,
-                         Compare::abs, "the approach does not see e_dc: the same steps, bit for bit"});
+                         Compare::abs, "one approach, branched (bit-identical to a run from the start: unit.cfd_collision)"});
     res.items.push_back({e + "contact step seen by the frames - contacts.csv t_start", r->t_c - r->t_start, 0, 0,
                          Compare::abs, "the frames are timed from the solver's own contact: the same step"});
     if (r->e_dc == 0) {
