@@ -9,6 +9,7 @@
 
 #include "bouncekit/cfd/case.hpp"
 #include "bouncekit/cfd/run.hpp"
+#include "bouncekit/error.hpp"
 #include "bouncekit/format.hpp"
 #include "bouncekit/reduced/dimensional.hpp"
 #include "bouncekit/reduced/sphere_wall.hpp"
@@ -73,8 +74,16 @@ SetRuns run_bounce_set(const ParameterSet& p, bool full, const fs::path& base) {
   ao.quiet = true;
   ao.stop_after = [](const cfd::StepView& v) { return v.particles.at(0).gap < kBranchGap; };
   fs::remove_all(ao.out);
+  // A failure names the set and the run (the solver's message says the step and time).
+  auto run = [&](const cfd::CfdCase& c, const cfd::RunOptions& o, const std::string& what) {
+    try {
+      cfd::run_case(c, o);
+    } catch (const NumericalError& e) {
+      throw NumericalError("bounce set " + p.tag + ", " + what + " (" + o.out.string() + "): " + e.what());
+    }
+  };
   auto t0 = clock();
-  cfd::run_case(a, ao);
+  run(a, ao, "the approach");
   s.approach_seconds = std::chrono::duration<double>(clock() - t0).count();
   for (double h : p.h_min) {
     char tag[32];
@@ -93,7 +102,7 @@ SetRuns run_bounce_set(const ParameterSet& p, bool full, const fs::path& base) {
     };
     fs::remove_all(o.out);
     t0 = clock();
-    cfd::run_case(c, o);
+    run(c, o, "h_min " + fmt_g(h));
     BranchRun b;
     b.h_min = h;
     b.seconds = std::chrono::duration<double>(clock() - t0).count();
@@ -149,6 +158,19 @@ std::string SetRuns::timings() const {
     out += buf;
   }
   return out;
+}
+
+void add_contact_items(const std::vector<SetRuns>& sets, CheckResult& res) {
+  double worst_catch = 0;
+  std::size_t missing = 0;
+  for (const SetRuns& s : sets) {
+    res.summary += s.timings();
+    worst_catch = std::max(worst_catch, s.worst_catch());
+    missing += s.missing();
+  }
+  res.items.push_back({"runs without a contact", double(missing), 0, 0, Compare::below, "every run bounces"});
+  res.items.push_back({"worst |gap when caught - h_min| / h_min", worst_catch, 0.01, 0, Compare::below,
+                       "the catch window: within 1% of h_min (issue 4)"});
 }
 
 const char* bounce_grid_text(bool full) {

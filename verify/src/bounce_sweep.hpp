@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "bouncekit/verify/check.hpp"
+
 namespace bouncekit::verify {
 
 inline constexpr double kBounceRhoF = 0.935, kBounceD = 0.3, kBounceG = 981.0, kBounceEdc = 0.97;
@@ -45,6 +47,10 @@ struct SetRuns {
 // Runs the set under base/<tag>/ on the case file's grid (full) or the quick
 // one (cells and dt 2x): approach/ then h_min_<um>um/ for each h_min.
 SetRuns run_bounce_set(const ParameterSet& p, bool full, const std::filesystem::path& base);
+
+// Each set's timings into res.summary; the items every bounce check has:
+// every run had a contact, caught within 1% of h_min (issue 4).
+void add_contact_items(const std::vector<SetRuns>& sets, CheckResult& res);
 
 // The grid and step of each mode, for the check summaries.
 const char* bounce_grid_text(bool full);

@@ -71,16 +71,7 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
                             "Fig. 13). Grid: ") +
                 bounce_grid_text(ctx.full) +
                 "; each set's approach runs once and every h_min branches from it at a gap of 0.025 cm.";
-  double worst_catch = 0;
-  std::size_t missing = 0;
-  for (const SetRuns& s : series) {
-    res.summary += s.timings();
-    worst_catch = std::max(worst_catch, s.worst_catch());
-    missing += s.missing();
-  }
-  res.items.push_back({"runs without a contact", double(missing), 0, 0, Compare::below, "every run bounces"});
-  res.items.push_back({"worst |gap when caught - h_min| / h_min", worst_catch, 0.01, 0, Compare::below,
-                       "the catch window: within 1% of h_min (issue 4)"});
+  add_contact_items(series, res);
   for (const SetRuns& s : series) {
     res.items.push_back({s.set.tag + ": approach Re = rho_f V d / mu", s.re, s.set.re_paper, 0.05, Compare::rel,
                          "the paper's; 5%: the reading of printed values (and our calibration of mu)"});

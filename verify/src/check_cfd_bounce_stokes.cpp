@@ -3,10 +3,13 @@
 // verify/cases/bounce-roughness.toml (d = 0.3 cm, rho_p 7.8, rho_f 0.935,
 // released from rest with its centre 0.6 cm above the wall, e_dc 0.97)
 // against the impact Stokes number, swept with the viscosity at fixed
-// geometry and density, for three roughness heights (0.302, 4.8, 77 um).
-// mu for St 15, 30, 120 and 301 was calibrated on the d/h = 16 grid of
-// sphere-wall-bounce.toml (approach Re 16.2, 32.4, 129.6, 324.5); St 58 is
-// the paper's steel in oil (mu 0.1). Each St runs its approach once and the
+// geometry, for three roughness heights (0.302, 4.8, 77 um): rho_p 7.8 with
+// mu for St 15, 30 and 120 calibrated on the d/h = 16 grid of
+// sphere-wall-bounce.toml (approach Re 16.2, 32.4, 129.6); St 58 is the
+// paper's steel in oil (mu 0.1); St 301 is cfd-bounce-roughness's Re 162 set
+// (rho_p 15.635, mu 0.045665). At rho_p 7.8, St 301 is Re 324, and on the
+// --full grid its dt 5e-5 diverged 1.2 ms after the contact (measured): the
+// refilling gap's flow is too fast for the 3 um cells. Each St runs its approach once and the
 // three roughness heights branch from it (bounce_sweep.hpp).
 // Items: every contact caught within 1% of h_min; each St within 5% of its
 // target (the calibration, done on another grid); and the paper's findings:
@@ -64,27 +67,19 @@ CheckResult check_cfd_bounce_stokes(const CheckContext& ctx) {
                                  {"St30", 7.8, 0.181061, 32.4, 30, rough},
                                  {"St58", 7.8, 0.1, 62.7, 58, rough},
                                  {"St120", 7.8, 0.0506764, 129.6, 120, rough},
-                                 {"St301", 7.8, 0.0209577, 324.5, 301, rough}};
+                                 {"St301", 15.635, 0.045665, 162, 301, rough}};
   if (!ctx.full) sets = {sets[0], sets[2], sets[4]};
   std::vector<SetRuns> series;
   for (const ParameterSet& p : sets) series.push_back(run_bounce_set(p, ctx.full, base / p.tag));
 
   CheckResult res;
   res.run_dir = base.string();
-  res.summary = std::string("Sphere (d = 0.3 cm, rho_p 7.8) released from rest 0.6 cm above a wall (centre), rho_f "
-                            "0.935, e_dc 0.97, axisymmetric; mu swept for St 15-301; eps = V(t_c + 1 ms)/V(t_c-) "
+  res.summary = std::string("Sphere (d = 0.3 cm) released from rest 0.6 cm above a wall (centre), rho_f "
+                            "0.935, e_dc 0.97, axisymmetric; mu swept for St 15-120 at rho_p 7.8, St 301 at rho_p "
+                            "15.635 (Re 162); eps = V(t_c + 1 ms)/V(t_c-) "
                             "(paper §5.3, Figs. 19-21). Grid: ") +
                 bounce_grid_text(ctx.full) + ".";
-  double worst_catch = 0;
-  std::size_t missing = 0;
-  for (const SetRuns& s : series) {
-    res.summary += s.timings();
-    worst_catch = std::max(worst_catch, s.worst_catch());
-    missing += s.missing();
-  }
-  res.items.push_back({"runs without a contact", double(missing), 0, 0, Compare::below, "every run bounces"});
-  res.items.push_back({"worst |gap when caught - h_min| / h_min", worst_catch, 0.01, 0, Compare::below,
-                       "the catch window: within 1% of h_min (issue 4)"});
+  add_contact_items(series, res);
   for (const SetRuns& s : series)
     res.items.push_back({s.set.tag + ": impact St = rho_p V d / (9 mu)", s.st, s.set.st_paper, 0.05, Compare::rel,
                          "the target; mu was calibrated on the d/h 16 grid of sphere-wall-bounce.toml"});
