@@ -3,6 +3,7 @@
 // over the fluid cells of a region, the wake's sign, the mirrored contour data.
 #define BOOST_TEST_MODULE verify_vortex_frames
 #include <boost/test/unit_test.hpp>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -57,4 +58,34 @@ BOOST_AUTO_TEST_CASE(contour_block_mirrors_the_left_half_and_clips_the_window) {
   std::string line;
   for (int k = 0; k <= 20; ++k) std::getline(ol, line);
   BOOST_TEST(line == "-0.5 1");
+}
+
+// The streakline's dye in a uniform stream u = 2 (the walls sliding with it,
+// so the probes see 2 everywhere) and v = 0: Heun's method is exact there,
+// so the point released m steps of 0.1 ago is 0.2 m downstream of the release
+// point, to round-off; dye carried past the east side (z = 3) is dropped.
+BOOST_AUTO_TEST_CASE(streakline_dye_moves_with_a_uniform_stream) {
+  const cfd::Grid grid(cfd::Axis::from_faces({0, 0.5, 1.2, 2, 3}), cfd::Axis::from_faces({0, 0.4, 1, 2}),
+                       cfd::Geometry::planar);
+  cfd::Boundary bc;
+  bc[cfd::Side::south].tangential = bc[cfd::Side::north].tangential = 2.0;
+  cfd::FlowState s(grid);
+  for (double& u : s.u.data()) u = 2.0;
+  std::vector<cfd::ParticleState> ps(1);
+  ps[0].c1 = 0.5;
+  ps[0].c2 = 1.0;
+  const cfd::CellField phi(grid);
+  Streakline streak(bc, 0.15, 0.2, 0.0);  // released at (0.65, 1.2)
+  const auto& d = streak.points();
+  for (int n = 1; n <= 15; ++n) {
+    s.t = 0.1 * n;
+    streak.advance(cfd::StepView{grid, s, ps, phi});
+    // Kept: 0.65 + 0.2 m <= 3, i.e. m <= 11, so min(n, 12) points.
+    BOOST_REQUIRE(d.size() == std::size_t(std::min(n, 12)));
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      const double m = double(d.size() - 1 - k);
+      BOOST_TEST(std::abs(d[k][0] - (0.65 + 0.2 * m)) < 1e-13);
+      BOOST_TEST(std::abs(d[k][1] - 1.2) < 1e-15);
+    }
+  }
 }

@@ -6,7 +6,8 @@
 // verify/cases/vortex-eames-dalziel.toml through run_case and takes the
 // vorticity at the paper's frame times t - t_c = -tau', 0, tau', ..., 5 tau'
 // (tau' = d / U) through RunOptions::on_step; the frames go to VTK (ParaView)
-// and to one gnuplot figure like Fig. 24. A second, coarser run to t_c gives
+// and to one gnuplot figure like Fig. 24, with a streakline (dye released at
+// the sphere's equator, vortex_frames.hpp). A second, coarser run to t_c gives
 // the mesh dependence of the approach.
 // Vorticity: omega = du_r/dz - du_z/dr (cfd::vorticity). The sphere moves
 // towards -z, so its boundary layer and wake (the primary ring) have omega < 0;
@@ -59,6 +60,7 @@ constexpr double kFileFine = 0.0625;  // its smallest cell (= 1/16 d)
 constexpr const char* kFileDt = "0.0125";
 constexpr int kFirstFrame = -1, kLastFrame = 5;  // Fig. 24 (a)-(g): t - t_c = k tau'
 constexpr double kHminOverD = 9.2e-4;            // Fig. 24: h_min = 9.2 um, d taken as 1 cm
+constexpr double kStreakR = 1.1;                 // [a] the streakline's release point, at the equator
 
 // A frame at t - t_c = k tau' (k an integer here), taken at the first step at or after it.
 using Frame = VortexFrame;
@@ -99,12 +101,17 @@ VortexRun run_vortex(int per_d, double t_end, const fs::path& dir, bool vtk) {
   std::optional<cfd::VtkSeries> series;
   if (vtk) series.emplace(dir / "frames", "eames_dalziel");
   int next = kFirstFrame;
+  // Dye released at the sphere's equator, 0.1 a outside its surface: the streakline of Fig. 24 (our choice of
+  // the point; the paper does not say where its dye comes from).
+  Streakline streak(c.boundary, 0.0, kStreakR * r.geo.a, 0.0);
   // Each frame at the first step at or after t_c + k tau' (a step ends on t_c).
   r.seconds = run_loaded_case(c, dir, [&](const cfd::StepView& s) {
     const cfd::ParticleState& p = s.particles[0];
+    streak.advance(s);
     if (std::abs(s.state.t - r.t_c) < 1e-9 * r.dt) r.gap_c = p.gap;
     if (next > kLastFrame || s.state.t < r.t_c + next * r.tau() - 1e-9 * r.dt) return;
     r.frames.push_back(take_frame(s, next++, series ? &*series : nullptr));
+    r.frames.back().streak = streak.points();
   });
   auto ts = read_csv_columns(dir / "run" / "timeseries.csv");
   r.t = ts.at("t");
@@ -143,28 +150,33 @@ FigureRef draw_frames(const CheckContext& ctx, const VortexRun& run, double clip
   std::string dat = "# bouncekit verify cfd-vortex-eames-dalziel: r/d, z/d, omega d/U per cell (d/h = " +
                     std::to_string(run.per_d) + "); one block per frame t - t_c = k tau', k = -1..5\n";
   std::string outline = "# the sphere's outline per frame: r/d, z/d\n";
+  std::string streak = "# the streakline per frame (dye released at the equator, r = 1.1 a): r/d, z/d\n";
   for (const Frame& f : run.frames) {
     dat += contour_block(run.geo, f, 2 * run.geo.a / run.u0, r_hi, z_hi, false);
     outline += outline_block(run.geo, f, false);
+    streak += streak_block(run.geo, f, false);
   }
   const fs::path dir = ctx.figure_dir();
   ensure_directory(dir);
   write_file_atomic(dir / "vortex_eames_dalziel.dat", dat);
   write_file_atomic(dir / "vortex_eames_dalziel_outline.dat", outline);
+  write_file_atomic(dir / "vortex_eames_dalziel_streak.dat", streak);
   std::string gp = "# bouncekit verify cfd-vortex-eames-dalziel: the paper's Fig. 24 (data written by the check)\n" +
                    contour_preamble("vortex_eames_dalziel.png", "1600,900", clip, 0, r_hi, z_hi, "{/Symbol w} d / U") +
                    "set multiplot layout 2,4 title 'Sphere stopping at a wall, Re 850 (paper Fig. 24): vorticity at t "
                    "- t_c = k d/U, d/h = " + std::to_string(run.per_d) + "'\n";
   for (std::size_t n = 0; n < run.frames.size(); ++n) {
     gp += "set title 't - t_c = " + fmt_g(run.frames[n].k) + " d/U'\n";
-    gp += contour_splot("vortex_eames_dalziel.dat", "vortex_eames_dalziel_outline.dat", {int(n)}, clip);
+    gp += contour_splot("vortex_eames_dalziel.dat", "vortex_eames_dalziel_outline.dat", {int(n)}, clip,
+                        "vortex_eames_dalziel_streak.dat");
   }
   gp += "unset multiplot\n";
   write_file_atomic(dir / "vortex_eames_dalziel.gp", gp);
   const PlotResult p = run_gnuplot(dir / "vortex_eames_dalziel.gp");
   return {fs::relative(dir / "vortex_eames_dalziel.png", ctx.report_dir).string(),
           "Vorticity omega d/U near the wall at the times of the paper's Fig. 24 (red: omega > 0, the secondary "
-          "ring; blue: the wake's sign), clipped at +-" + fmt_g(clip) + "; the sphere in black.",
+          "ring; blue: the wake's sign), clipped at +-" + fmt_g(clip) + "; the sphere in black; black dots: the "
+          "streakline of dye released at the sphere's equator (r = 1.1 a).",
           p.made, p.message};
 }
 
@@ -259,6 +271,17 @@ CheckResult check_cfd_vortex_eames_dalziel(const CheckContext& ctx) {
                        "measured 0.62 (d/h 16); 0.3, half of it"});
   res.items.push_back({"primary core: z(3 tau') - z(tau'), in d", (core[4].z - core[2].z) / d, -0.25, 0, Compare::below,
                        "Fig. 24(d): it strikes the wall; measured -0.50 (d/h 16); -0.25, half of it"});
+  // The streakline against the vorticity: dye released at the equator rolls
+  // up in the primary ring, so at 5 tau' its core is where the dye gathers.
+  {
+    const Frame& last = run.frames.back();
+    std::size_t near = 0;
+    for (const auto& x : last.streak) near += std::hypot(x[0] - core.back().z, x[1] - core.back().r) < 0.3 * d;
+    res.items.push_back({"k = " + fmt_g(last.k) + ": streakline dye within 0.3 d of the primary core, fraction",
+                         last.streak.empty() ? 0.0 : double(near) / double(last.streak.size()), NAN, NAN,
+                         Compare::report,
+                         std::to_string(last.streak.size()) + " dye points in the domain (one released per step)"});
+  }
   // Mesh dependence of the approach: the wake's circulation above the sphere's centre.
   for (int k : {-1, 0}) {
     const Frame* fc = frame(coarse, k);
@@ -274,7 +297,9 @@ CheckResult check_cfd_vortex_eames_dalziel(const CheckContext& ctx) {
                          "(--full, 16 -> 32: -5.1%, -5.4%, measured: d/h 16 is not yet asymptotic)"});
   }
   res.notes.push_back("The sphere's motion is prescribed (stop_time), as Eames & Dalziel drove theirs; see the case "
-                      "file. No streakline (Fig. 24's black line) is drawn.");
+                      "file. The streakline (Fig. 24's black line) is dye released every step 0.1 a outside the sphere's "
+                      "equator (our choice: the paper does not say where its dye enters), advected with the probed "
+                      "velocity (Heun).");
   if (!ctx.report_dir.empty()) res.figures.push_back(draw_frames(ctx, run, 10.0));
   return res;
 }

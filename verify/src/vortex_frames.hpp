@@ -3,10 +3,12 @@
 // cfd-vortex-* checks, paper §5.4): taken at chosen steps through
 // RunOptions::on_step, measured by sign and region, and written as VTK and
 // as gnuplot contour data. omega = du_r/dz - du_z/dr (cfd::vorticity).
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "bouncekit/cfd/boundary.hpp"
 #include "bouncekit/cfd/run.hpp"
 #include "bouncekit/cfd/vtk.hpp"
 
@@ -24,6 +26,23 @@ struct VortexFrame {
   double t = 0;          // when taken
   double zc = 0, u = 0;  // the sphere's centre and velocity then
   cfd::CellField omega, phi;
+  std::vector<std::array<double, 2>> streak;  // the streakline's dye then (z, r), oldest first
+};
+
+// A streakline (Fig. 24's black line): dye released every step at a point
+// fixed to the sphere (an offset from its centre), each particle of dye
+// advected by the fluid velocity (cfd::probe_u/v, Heun's method in the
+// step's field). Dye that leaves the domain is dropped.
+class Streakline {
+ public:
+  Streakline(cfd::Boundary bc, double dz, double dr, double t0) : bc_(std::move(bc)), dz_(dz), dr_(dr), t_(t0) {}
+  void advance(const cfd::StepView& s);  // after each step: move the dye, then release one more
+  const std::vector<std::array<double, 2>>& points() const { return dye_; }
+
+ private:
+  cfd::Boundary bc_;
+  double dz_, dr_, t_;
+  std::vector<std::array<double, 2>> dye_;
 };
 
 // The frame at this step (particle 1), written to `series` (u, v, p, phi) unless null.
@@ -60,13 +79,16 @@ double primary_sign(const VortexGeometry& g, const VortexFrame& approaching);
 std::string contour_block(const VortexGeometry& g, const VortexFrame& f, double scale, double r_hi, double z_hi,
                           bool left);
 std::string outline_block(const VortexGeometry& g, const VortexFrame& f, bool left);
+// The frame's streakline as a block "r/d z/d" per dye point, r negated if `left`.
+std::string streak_block(const VortexGeometry& g, const VortexFrame& f, bool left);
 
 // The gnuplot lines of a contour figure: terminal, palette clipped at +-clip,
 // the map view and the window r/d in [r_lo, r_hi], z/d in [0, z_hi]; and one
-// splot of block `index` of `dat` (third column clipped) with its outline(s).
+// splot of block `index` of `dat` (third column clipped) with its outline(s)
+// and, if `streak` names a file, the streakline's dots.
 std::string contour_preamble(const std::string& png, const std::string& size, double clip, double r_lo, double r_hi,
                              double z_hi, const std::string& cblabel);
 std::string contour_splot(const std::string& dat, const std::string& outline, const std::vector<int>& indices,
-                          double clip);
+                          double clip, const std::string& streak = "");
 
 }  // namespace bouncekit::verify
