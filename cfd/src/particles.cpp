@@ -489,11 +489,16 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
     // A body that crosses an open side (inflow, outflow) leaves the domain
     // (across a periodic axis 1 the cover wraps):
     // its cover would shrink to nothing (a moving domain that follows
-    // another particle can leave one behind).
+    // another particle can leave one behind). Past a wall it is an overshoot
+    // of the contact, redone below with a shorter step (measured: Uhlmann's
+    // disc released from the bottom wall at N = 0 and pushed back into it
+    // within a step was stopped here as "leaving the domain").
     const ParticleState& p = p_[k];
     const double R = p.spec.radius;
-    const bool out1 = !bc_.periodic1() && (p.c1 - R < lo1_ || p.c1 + R > hi1_);
-    if (out1 || (!axi && (p.c2 - R < lo2_ || p.c2 + R > hi2_)))
+    auto open = [&](Side side) { return bc_[side].kind != BcKind::wall; };
+    const bool out1 = !bc_.periodic1() && ((open(Side::west) && p.c1 - R < lo1_) || (open(Side::east) && p.c1 + R > hi1_));
+    const bool out2 = !axi && ((open(Side::south) && p.c2 - R < lo2_) || (open(Side::north) && p.c2 + R > hi2_));
+    if (out1 || out2)
       throw NumericalError("particle " + std::to_string(k + 1) + " at t = " + fmt_g(t) + ": leaves the domain (centre " +
                            fmt_g(p.c1) + ", " + fmt_g(p.c2) + ", radius " + fmt_g(R) + "; the domain " + fmt_g(lo1_) +
                            ".." + fmt_g(hi1_) + " x " + fmt_g(lo2_) + ".." + fmt_g(hi2_) + ")");
