@@ -20,6 +20,9 @@
 //    refused after a contact, too close to h_min, and for another case.
 // 8. RunOptions::stop_after ends a run after the first step that meets it,
 //    with the end's checkpoint and the summary status "stopped".
+// 9. A disc at rest inside the catch window that gravity pushes past
+//    the wall within one step: the step is redone shorter and the contact
+//    caught (it was stopped as "leaving the domain" before).
 #define BOOST_TEST_MODULE cfd_collision
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
@@ -341,4 +344,62 @@ BOOST_AUTO_TEST_CASE(stop_after_ends_the_run_at_the_callers_condition) {
   BOOST_TEST(s.gap[s.gap.size() - 2] >= 0.1);  // the first step below, not later
   BOOST_TEST(fs::exists(o.out / "checkpoint.bkc"));
   BOOST_TEST(test::read_text(o.out / "summary.json").find("\"status\": \"stopped\"") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_step_past_a_wall_is_redone_not_an_exit) {
+  test::TempDir dir;
+  // h_min 1e-3, window 1e-5: the gap starts 0.4 windows above h_min, at
+  // rest, inside the lower half of the window where contact_time_step does
+  // not cut dt (as a disc just released from a contact, Uhlmann --full), and
+  // g' dt^2 / 2 = 0.025 takes it far past the wall in one step of 0.01.
+  const std::string text = R"(units = "CGS"
+[grid]
+geometry = "planar"
+[grid.x]
+segments = [{length = 1.0, cells = 16}]
+[grid.y]
+segments = [{length = 1.0, cells = 16}]
+[fluid]
+density = 1.0
+viscosity = 0.05
+[boundary.west]
+kind = "wall"
+[boundary.east]
+kind = "wall"
+[boundary.south]
+kind = "wall"
+[boundary.north]
+kind = "wall"
+[time]
+dt = 0.01
+t_end = 0.03
+[gravity]
+y = -1000.0
+[[particle]]
+radius = 0.2
+density = 2.0
+x = 0.5
+y = 0.201004
+[collision]
+h_min = 1e-3
+e_dc = 0.0
+[simple]
+max_outer = 20
+[output]
+timeseries = 1
+)";
+  test::write_text(dir / "case.toml", text);
+  RunOptions o;
+  o.quiet = true;
+  o.out = dir / "run";
+  BOOST_REQUIRE_NO_THROW(run_case(load_case(dir / "case.toml"), o));
+  const test::Csv c = test::read_csv(o.out / "contacts.csv");
+  BOOST_REQUIRE(c.rows.size() == 1u);
+  BOOST_TEST(c.rows[0][1] == "wall_south");
+  // Caught within the window (1% of h_min), never below it.
+  BOOST_TEST(std::abs(std::stod(c.rows[0][4]) - 1e-3) <= 1e-5);
+  const test::Csv ts = test::read_csv(o.out / "timeseries.csv");
+  const auto gap = std::size_t(std::find(ts.header.begin(), ts.header.end(), "p1_gap") - ts.header.begin());
+  BOOST_REQUIRE(gap < ts.header.size());
+  for (const auto& r : ts.rows) BOOST_TEST(std::stod(r[gap]) >= 1e-3 - 1e-5);
 }
