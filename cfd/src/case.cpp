@@ -254,6 +254,7 @@ CfdCase load_case(const std::filesystem::path& file) {
     col.h_min = d->real("h_min", 0.0, r_min);
     col.e_dc = d->real("e_dc", 0.0, 1.0);
     col.catch_fraction = d->real("catch_fraction", 1e-6, 0.5, col.catch_fraction);
+    col.drain_wall_layer = d->boolean("drain_wall_layer", col.drain_wall_layer);
     d->reject_unknown_keys();
     for (std::size_t k = 0; k < c.particles.size(); ++k)
       if (c.particles[k].motion != Motion::free && c.particles.size() == 1)
@@ -261,6 +262,7 @@ CfdCase load_case(const std::filesystem::path& file) {
     P.emplace_back("collision.h_min", exact(col.h_min));
     P.emplace_back("collision.e_dc", exact(col.e_dc));
     P.emplace_back("collision.catch_fraction", exact(col.catch_fraction));
+    if (!col.drain_wall_layer) P.emplace_back("collision.drain_wall_layer", "false");  // the default keeps old hashes
   }
   if (auto f = root.optional_table("frame")) {
     FrameSpec& fr = c.frame;

@@ -104,7 +104,7 @@ void ParticleSystem::compute_cover(const Grid& g, std::size_t k) {
   // (measured: mass residual 0.1 -> 10-500 U_ref over the last cell, 20-200
   // outer iterations, rigid and blended rim alike). Drained through the
   // layer, the squeeze is the film of one cell, a bounded force.
-  auto wall = [&](Side side) { return col_.enabled && bc_[side].kind == BcKind::wall; };
+  auto wall = [&](Side side) { return col_.enabled && col_.drain_wall_layer && bc_[side].kind == BcKind::wall; };
   const bool drain_w = !per && wall(Side::west), drain_e = !per && wall(Side::east);
   const bool drain_s = wall(Side::south), drain_n = wall(Side::north);
   // Interior faces only: the boundary faces are not momentum unknowns.

@@ -403,3 +403,24 @@ timeseries = 1
   BOOST_REQUIRE(gap < ts.header.size());
   for (const auto& r : ts.rows) BOOST_TEST(std::stod(r[gap]) >= 1e-3 - 1e-5);
 }
+
+// [collision] drain_wall_layer: false is a physics change (both hashes), the
+// default leaves the hashes of existing case files as they were.
+BOOST_AUTO_TEST_CASE(drain_wall_layer_is_in_the_hashes) {
+  test::TempDir dir;
+  const fs::path f = bounce_case(dir.path(), "drained", 0.97, 0.05);
+  const CfdCase a = load_case(f);
+  std::string text = test::read_text(f);
+  text.replace(text.find("\ne_dc = "), 1, "\ndrain_wall_layer = true\n");
+  test::write_text(dir / "explicit.toml", text);
+  const CfdCase b = load_case(dir / "explicit.toml");
+  BOOST_TEST(b.simple.collision.drain_wall_layer);
+  BOOST_TEST(a.physics_hash == b.physics_hash);
+  const auto k = text.find("drain_wall_layer = true");
+  text.replace(k, std::string("drain_wall_layer = true").size(), "drain_wall_layer = false");
+  test::write_text(dir / "forced.toml", text);
+  const CfdCase c = load_case(dir / "forced.toml");
+  BOOST_TEST(!c.simple.collision.drain_wall_layer);
+  BOOST_TEST(c.physics_hash != a.physics_hash);
+  BOOST_TEST(c.branch_hash != a.branch_hash);
+}

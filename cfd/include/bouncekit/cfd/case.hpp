@@ -21,8 +21,9 @@
 //             motion = "free" | "prescribed", u = 0, v = 0, omega = 0   (initial or prescribed velocity)
 //             moves = true                                       (false: the position is frozen)
 //   [dlm]     relaxation = 0.5, tol = 1e-6, min_fraction = 0   (the rigidity iteration, particles.hpp; optional)
-//   [collision] h_min = 2.5e-5, e_dc = 0.0 (+ catch_fraction = 0.01)   (optional: contact, paper §4,
-//             collision.hpp; h_min the roughness height, 0 for smooth particles; e_dc the dry restitution)
+//   [collision] h_min = 2.5e-5, e_dc = 0.0 (+ catch_fraction = 0.01, drain_wall_layer = true)   (optional:
+//             contact, paper §4, collision.hpp; h_min the roughness height, 0 for smooth particles; e_dc the
+//             dry restitution; drain_wall_layer = false forces a wall's first cell layer too)
 //   [frame]   follow = 1, axis = "y", relaxation = 20   (optional: a domain moving with particle `follow`
 //             along `axis`, moving_frame.hpp; walls along the axis, inflow upstream, outflow downstream)
 #include <cstdint>

@@ -37,6 +37,10 @@ struct CollisionSettings {
   // Contact is caught with |gap - h_min| <= window = catch_fraction h_min
   // (smooth particles, h_min = 0: gap in [0, catch_fraction 1e-3 R_min]).
   double catch_fraction = 0.01;
+  // A wall's first cell layer left to the fluid along the wall (particles.cpp,
+  // compute_cover): the film below a cell drains through it. false forces
+  // every face the body covers, as the paper's DLM does.
+  bool drain_wall_layer = true;
   void validate() const;
   double window(double r_min) const { return catch_fraction * (h_min > 0 ? h_min : 1e-3 * r_min); }
 };
