@@ -173,6 +173,13 @@ void add_contact_items(const std::vector<SetRuns>& sets, CheckResult& res) {
                        "the catch window: within 1% of h_min (issue 4)"});
 }
 
+const char* bounce_film_note() {
+  return "The film below a wall cell (3 um --full, 6 um quick) is not resolved. It is not the drained first cell "
+         "layer (cfd particles.cpp) that keeps eps high: forcing it ([collision] drain_wall_layer = false) moved "
+         "eps(1 ms) at St 58, 0.302 um from 0.825 to 0.826 on the --full grid (measured; 0.824 with SIMPLEC and the "
+         "viscous pressure term). eps stays well above the paper's 0.5 there and Legendre's correlation at small St.";
+}
+
 const char* bounce_grid_text(bool full) {
   return full ? "0.0003 x 0.001 cm at the contact, d/h 32 around the path, dt 5e-5 (the case file)"
               : "0.0006 x 0.002 cm at the contact, d/h 16 around the path, dt 1e-4";

@@ -52,6 +52,9 @@ SetRuns run_bounce_set(const ParameterSet& p, bool full, const std::filesystem::
 // every run had a contact, caught within 1% of h_min (issue 4).
 void add_contact_items(const std::vector<SetRuns>& sets, CheckResult& res);
 
+// What the sweeps' eps at sub-micron h_min does and does not show (measured), for their notes.
+const char* bounce_film_note();
+
 // The grid and step of each mode, for the check summaries.
 const char* bounce_grid_text(bool full);
 

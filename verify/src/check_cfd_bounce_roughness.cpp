@@ -115,11 +115,7 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
   res.items.push_back({"St 58: Legendre e_dc exp(-35/St*) at St* " + fmt_g(s58.st_star, 3),
                        kBounceEdc * std::exp(-kLegendreBeta / s58.st_star), NAN, NAN, Compare::report,
                        "the correlation (eq 5.3), no h_min dependence"});
-  res.notes.push_back("The film below a wall cell (3 um --full, 6 um quick) is not resolved. It is not the drained "
-                      "first cell layer (cfd particles.cpp) that keeps eps high: forcing it ([collision] "
-                      "drain_wall_layer = false) moved eps(1 ms) at St 58, 0.302 um from 0.825 to 0.826 on the "
-                      "--full grid (measured; 0.824 with SIMPLEC and the viscous pressure term). eps stays well "
-                      "above the paper's 0.5 there and Legendre's correlation at small St.");
+  res.notes.push_back(bounce_film_note());
   if (!ctx.report_dir.empty()) {
     std::string dat = "# bouncekit verify cfd-bounce-roughness: h_min [um], eps = V(t_c + 1 ms)/V(t_c-); blocks: CFD "
                       "St 58, CFD St 301 Re 162, CFD St 301 Re 35, model St 58, model St 301, the paper's point\n";

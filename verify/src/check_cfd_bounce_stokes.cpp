@@ -115,11 +115,7 @@ CheckResult check_cfd_bounce_stokes(const CheckContext& ctx) {
                          kLegendreBeta, NAN, Compare::report,
                          "Legendre et al. 2006: 35 (eps = V(t_c + 1 ms)/V_max here, V_max for V_inf)"});
   }
-  res.notes.push_back("The film below a wall cell (3 um --full, 6 um quick) is not resolved. It is not the drained "
-                      "first cell layer (cfd particles.cpp) that keeps eps high: forcing it ([collision] "
-                      "drain_wall_layer = false) moved eps(1 ms) at St 58, 0.302 um from 0.825 to 0.826 on the "
-                      "--full grid (measured; 0.824 with SIMPLEC and the viscous pressure term). eps stays well "
-                      "above the paper's 0.5 there and Legendre's correlation at small St.");
+  res.notes.push_back(bounce_film_note());
   if (!ctx.report_dir.empty()) {
     // eps against St per roughness (Figs. 19, 21), with the model at the same parameters.
     std::string dat = "# bouncekit verify cfd-bounce-stokes: St, eps = V(t_c + 1 ms)/V(t_c-); blocks: CFD at h_min "
