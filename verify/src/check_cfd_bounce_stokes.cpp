@@ -138,9 +138,10 @@ CheckResult check_cfd_bounce_stokes(const CheckContext& ctx) {
     f.yrange = "[0:1]";
     for (std::size_t k = 0; k < rough.size(); ++k) {
       const std::string hh = fmt_g(rough[k] * 1e4, 3) + " um";
-      f.series.push_back({"cfd_bounce_stokes.dat", "1:2", "CFD, h_min " + hh, "linespoints lw 2 pt " + std::to_string(5 + 2 * k),
-                          "index " + std::to_string(k)});
-      f.series.push_back({"cfd_bounce_stokes.dat", "1:2", "reduced model, h_min " + hh, "lines dt 2 lw 2",
+      const std::string lc = " lc " + std::to_string(k + 1);  // the CFD and the model of one roughness alike
+      f.series.push_back({"cfd_bounce_stokes.dat", "1:2", "CFD, h_min " + hh,
+                          "linespoints lw 2 pt " + std::to_string(5 + 2 * k) + lc, "index " + std::to_string(k)});
+      f.series.push_back({"cfd_bounce_stokes.dat", "1:2", "reduced model, h_min " + hh, "lines dt 2 lw 2" + lc,
                           "index " + std::to_string(rough.size() + k)});
     }
     res.figures.push_back(draw_figure(ctx, "cfd_bounce_stokes.dat", dat, "cfd_bounce_stokes.png", f,
