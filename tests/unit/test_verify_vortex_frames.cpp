@@ -89,3 +89,32 @@ BOOST_AUTO_TEST_CASE(streakline_dye_moves_with_a_uniform_stream) {
     }
   }
 }
+
+// In the stream u = z (v = 0; the probes are exact for a linear field) each
+// step of Heun's method multiplies z by g = 1 + dt + dt^2/2 exactly, so the
+// point released m steps ago is at 0.65 g^m to round-off. A first-order or
+// wrongly predicted step misses it by O(dt^2) = 1e-2 relative per step.
+BOOST_AUTO_TEST_CASE(streakline_dye_takes_heun_steps_in_a_linear_stream) {
+  const cfd::Grid grid(cfd::Axis::from_faces({0, 0.5, 1.2, 2, 3}), cfd::Axis::from_faces({0, 0.4, 1, 2}),
+                       cfd::Geometry::planar);
+  cfd::Boundary bc;
+  cfd::FlowState s(grid);
+  for (int j = 0; j < grid.ny(); ++j)
+    for (int i = 0; i <= grid.nx(); ++i) s.u(i, j) = grid.x().face[i];
+  std::vector<cfd::ParticleState> ps(1);
+  ps[0].c1 = 0.5;
+  ps[0].c2 = 1.0;
+  const cfd::CellField phi(grid);
+  Streakline streak(bc, 0.15, 0.2, 0.0);  // released at (0.65, 1.2), between the centre rows 0.7 and 1.5
+  const double dt = 0.1, g = 1 + dt + 0.5 * dt * dt;
+  for (int n = 1; n <= 10; ++n) {
+    s.t = dt * n;
+    streak.advance(cfd::StepView{grid, s, ps, phi});
+  }
+  const auto& d = streak.points();
+  BOOST_REQUIRE(d.size() == 10u);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const double want = 0.65 * std::pow(g, double(d.size() - 1 - k));
+    BOOST_TEST(std::abs(d[k][0] / want - 1) < 1e-13);
+  }
+}

@@ -37,6 +37,8 @@ struct SetRuns {
   // The reduced model's e_dt(1 ms) (eq 5.5), released from rest as the CFD's sphere.
   double eps_model(double h_min) const;
   const BranchRun& at(double h_min) const;  // the run at exactly this h_min
+  // eq 5.1 over e_dc, V(t_c + 1 ms) / (V_max e_dc): Legendre's eps/e_dc with V_max for V_inf.
+  double legendre_eps(double h_min) const { return at(h_min).eps_1ms * at(h_min).v_c / v_max / kBounceEdc; }
   // Summary text: the approach's and each branch's wall time.
   std::string timings() const;
   // The worst |gap when caught - h_min| / h_min, and the runs without a contact.

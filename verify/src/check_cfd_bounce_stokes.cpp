@@ -108,7 +108,7 @@ CheckResult check_cfd_bounce_stokes(const CheckContext& ctx) {
     std::vector<double> x, y;
     for (const SetRuns& s : series) {
       x.push_back(s.st_star);
-      y.push_back(interpolate_linear(s.at(h).t, s.at(h).v, s.at(h).t_c + 1e-3) / s.v_max / kBounceEdc);
+      y.push_back(s.legendre_eps(h));
     }
     betas.push_back(fit_beta(x, y));
     res.items.push_back({"h_min " + fmt_g(h * 1e4, 3) + " um: beta fitted to eps/e_dc = exp(-beta/St*)", betas.back(),
@@ -153,7 +153,7 @@ CheckResult check_cfd_bounce_stokes(const CheckContext& ctx) {
     for (double h : rough) {
       for (const SetRuns& s : series) {
         std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", s.st_star,
-                      interpolate_linear(s.at(h).t, s.at(h).v, s.at(h).t_c + 1e-3) / s.v_max / kBounceEdc);
+                      s.legendre_eps(h));
         dl += buf;
       }
       dl += "\n\n";
