@@ -255,6 +255,14 @@ CfdCase load_case(const std::filesystem::path& file) {
     col.e_dc = d->real("e_dc", 0.0, 1.0);
     col.catch_fraction = d->real("catch_fraction", 1e-6, 0.5, col.catch_fraction);
     col.drain_wall_layer = d->boolean("drain_wall_layer", col.drain_wall_layer);
+    if (d->has("lubrication_cutoff")) {
+      if (c.grid.geometry() != Geometry::axisymmetric)
+        throw InputError(d->where("lubrication_cutoff") + ": sub-grid lubrication is for a sphere and a wall in "
+                         "axisymmetric runs (the film law 6 pi mu a^2 U / h); this case is planar");
+      if (!(col.h_min > 0))
+        throw InputError(d->where("lubrication_cutoff") + ": needs h_min > 0 (the film law diverges at h = 0)");
+      col.lubrication_cutoff = d->real("lubrication_cutoff", col.h_min * (1 + 1e-9), r_min);
+    }
     d->reject_unknown_keys();
     for (std::size_t k = 0; k < c.particles.size(); ++k)
       if (c.particles[k].motion != Motion::free && c.particles.size() == 1)
@@ -263,6 +271,7 @@ CfdCase load_case(const std::filesystem::path& file) {
     P.emplace_back("collision.e_dc", exact(col.e_dc));
     P.emplace_back("collision.catch_fraction", exact(col.catch_fraction));
     if (!col.drain_wall_layer) P.emplace_back("collision.drain_wall_layer", "false");  // the default keeps old hashes
+    if (col.lubrication_cutoff > 0) P.emplace_back("collision.lubrication_cutoff", exact(col.lubrication_cutoff));
   }
   if (auto f = root.optional_table("frame")) {
     FrameSpec& fr = c.frame;
@@ -290,7 +299,7 @@ CfdCase load_case(const std::filesystem::path& file) {
   c.physics_hash = fnv1a_hex(canon);
   std::string branch_canon;
   for (const auto& [k, v] : P)
-    if (k != "collision.h_min" && k != "collision.e_dc" && !k.starts_with("output."))
+    if (k != "collision.h_min" && k != "collision.e_dc" && k != "collision.lubrication_cutoff" && !k.starts_with("output."))
       branch_canon += k + "=" + v + "\n";
   c.branch_hash = fnv1a_hex(branch_canon);
   // Not hashed: where the run ends (so that a run can be extended by --resume).

@@ -11,6 +11,9 @@ void CollisionSettings::validate() const {
   if (!(h_min >= 0)) throw InputError("collision: h_min must be >= 0");
   if (!(e_dc >= 0 && e_dc <= 1)) throw InputError("collision: e_dc must be in [0, 1]");
   if (!(catch_fraction > 0 && catch_fraction <= 0.5)) throw InputError("collision: catch_fraction must be in (0, 0.5]");
+  if (!(lubrication_cutoff >= 0)) throw InputError("collision: lubrication_cutoff must be >= 0");
+  if (lubrication_cutoff > 0 && !(h_min > 0 && lubrication_cutoff > h_min))
+    throw InputError("collision: lubrication_cutoff needs 0 < h_min < lubrication_cutoff (the film law diverges at h = 0)");
 }
 
 std::vector<double> solve_contacts(std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Matrix3d>& kinv,

@@ -60,8 +60,12 @@ ParticleSystem::ParticleSystem(const Grid& g, const Boundary& bc, double rho_f, 
   double r_min = std::numeric_limits<double>::infinity();
   for (const ParticleState& q : p_) r_min = std::min(r_min, q.spec.radius);
   window_ = col_.enabled ? col_.window(r_min) : 0.0;
+  if (col_.lubrication_cutoff > 0 && !axi)
+    throw InputError("collision: lubrication_cutoff is for a sphere and a wall in axisymmetric runs");
   for (std::size_t k = 0; k < p_.size(); ++k) {
     p_[k].gap = gap_of(k);
+    double side = 0;
+    axial_wall(k, side, p_[k].lub_gap);
     if (p_[k].gap < 0) throw InputError("particle " + std::to_string(k + 1) + ": overlaps another particle");
     if (col_.enabled && p_[k].gap < col_.h_min)
       throw InputError("particle " + std::to_string(k + 1) + ": starts closer than h_min = " + fmt_g(col_.h_min) +
@@ -80,6 +84,12 @@ void ParticleSystem::restore(const Grid& g, const std::vector<ParticleState>& st
     const ParticleSpec spec = p_[k].spec;
     p_[k] = states[k];
     p_[k].spec = spec;
+    if (!(p_[k].lub_gap > 0)) {  // a checkpoint without it: the gap, or the contact's gap while in contact
+      double side = 0;
+      axial_wall(k, side, p_[k].lub_gap);
+      for (const Contact& c : contacts_)
+        if (c.active && c.a == int(k) && is_wall(c.b)) p_[k].lub_gap = c.gap_start;
+    }
     compute_cover(g, k);
   }
   drain_films(g);
@@ -196,7 +206,12 @@ void ParticleSystem::impose_rigid_velocity(const Grid& g, FlowState& s) const {
     for (int j = 0; j < g.ny(); ++j) s.u(g.nx(), j) = s.u(0, j);
 }
 
-void ParticleSystem::begin_step() {
+void ParticleSystem::begin_step(double dt) {
+  dt_ = dt;
+  lub_force_.assign(p_.size(), 0.0);  // carry_force took the last step's out of F*
+  lub_active_.assign(p_.size(), 0);
+  for (std::size_t k = 0; k < p_.size(); ++k)
+    lub_active_[k] = col_.lubrication_cutoff > 0 && p_[k].spec.motion == Motion::free && !in_any_contact(int(k));
   u1_old_.resize(p_.size());
   u2_old_.resize(p_.size());
   om_old_.resize(p_.size());
@@ -294,7 +309,62 @@ double ParticleSystem::rigidify(const Grid& g, const MomentumResult& mr, const M
   // Collision: the normal velocities of the particles in contact (eqs 4.1, 4.4-4.5; 4.9-4.10, 4.13-4.14).
   constrain_contact_velocities();
   // Force: F += C rho (u_R - u) on the covered faces (eqs 3.3-3.5).
-  return update_rigidity_force(g, mr, m, u_ref, s);
+  const double residual = update_rigidity_force(g, mr, m, u_ref, s);
+  if (col_.lubrication_cutoff > 0) lubricate(g, m, s);  // not in the paper: collision.hpp
+  return residual;
+}
+
+void ParticleSystem::axial_wall(std::size_t k, double& s, double& h) const {
+  const ParticleState& p = p_[k];
+  const double R = p.spec.radius;
+  s = 0;
+  h = std::numeric_limits<double>::infinity();
+  if (bc_.periodic1()) return;
+  if (bc_[Side::west].kind == BcKind::wall) {
+    s = 1;
+    h = p.c1 - R - lo1_;
+  }
+  if (bc_[Side::east].kind == BcKind::wall && hi1_ - p.c1 - R < h) {
+    s = -1;
+    h = hi1_ - p.c1 - R;
+  }
+}
+
+double ParticleSystem::lubrication_force(std::size_t k, double mu) const {
+  double side = 0, h = 0;
+  axial_wall(k, side, h);
+  if (side == 0) return 0.0;
+  const ParticleState& p = p_[k];
+  const double hc = col_.lubrication_cutoff, R = p.spec.radius;
+  // The gap at the end of the step, from the CN position update (end_step).
+  const double h1 = h + side * 0.5 * dt_ * (u1_pos_[k] + p.u1);
+  // Only the part of the path below h_c; an iterate past the catch window is
+  // held above h_min / 2 (end_step redoes such a step).
+  auto clip = [&](double x) { return std::clamp(x, 0.5 * col_.h_min, hc); };
+  const double H0 = clip(p.lub_gap), H1 = clip(h1);
+  if (H0 == H1) return 0.0;
+  // J = -int 6 pi mu a^2 (1/h - 1/h_c) dh, along the normal away from the wall.
+  const double J = -6.0 * std::numbers::pi * mu * R * R * (std::log(H1 / H0) - (H1 - H0) / hc);
+  return side * J / dt_;
+}
+
+void ParticleSystem::add_axial_force(const Grid& g, const Cover& c, double rho_p, double F, XFaceField& fx) const {
+  const double geo = geometry_ == Geometry::axisymmetric ? 2 * std::numbers::pi : 1.0;
+  double S = 0;  // sum rho_P phi dV: a uniform acceleration F / S on every u-face sums to F
+  for (const Entry& e : c.u) S += rho_p * e.phi * g.u_volume(e.i, e.j) * geo;
+  if (S > 0)
+    for (const Entry& e : c.u) fx(e.i, e.j) += rho_p * e.phi * F / S;
+}
+
+void ParticleSystem::lubricate(const Grid& g, const Material& m, FlowState& s) {
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    if (!lub_active_[k]) continue;
+    const double F = lubrication_force(k, m.mu), dF = F - lub_force_[k];
+    if (dF == 0) continue;
+    // A uniform acceleration a on the cover: rho_P phi a on each u-face, sum = dF.
+    add_axial_force(g, cover_[k], p_[k].spec.density, dF, s.fx);
+    lub_force_[k] = F;
+  }
 }
 
 std::vector<ContactRow> ParticleSystem::contact_rows(bool velocities) const {
@@ -412,6 +482,10 @@ void ParticleSystem::carry_force(const Grid& g, FlowState& s) const {
     const Cover& c = cover_[k];
     for (const Entry& e : c.u) fx(e.i, e.j) = s.fx(e.i, e.j);
     for (const Entry& e : c.v) fy(e.i, e.j) = s.fy(e.i, e.j);
+    if (k < lub_force_.size() && lub_force_[k] != 0 && in_any_contact(int(k))) {
+      // The next step is in contact, without the film force: take it out of F*.
+      add_axial_force(g, c, p_[k].spec.density, -lub_force_[k], fx);
+    }
     // In contact the carried force includes the contact force: it stays (the
     // next step's iterations balance it again).
     if (p_[k].spec.motion != Motion::free || in_any_contact(int(k))) continue;
@@ -455,6 +529,7 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
       ht += e.d1 * f;
     }
     if (axi) h2 = ht = 0;  // the r-components cancel round the axis
+    if (!lub_force_.empty()) h1 -= lub_force_[k];  // the sub-grid film force is hydrodynamic: F_h has it, the hold not
     p.hold1 = h1;
     p.hold2 = h2;
     p.hold_torque = ht;
@@ -482,6 +557,10 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
     if (p.spec.motion == Motion::prescribed && t >= p.spec.stop_time - 1e-9 * dt) p.u1 = p.u2 = p.omega = 0;
   for (std::size_t k = 0; k < p_.size(); ++k) {
     p_[k].gap = gap_of(k);
+    if (k < lub_active_.size() && lub_active_[k]) {  // the film integral reached the new gap (held while in contact)
+      double side = 0;
+      axial_wall(k, side, p_[k].lub_gap);
+    }
     if (!col_.enabled && p_[k].gap <= 0)
       throw NumericalError("particle " + std::to_string(k + 1) + " at t = " + fmt_g(t) +
                            ": touches a wall or another particle (gap " + fmt_g(p_[k].gap) +

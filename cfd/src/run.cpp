@@ -185,6 +185,9 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       if (a.size() != np * kParticleFields) throw InputError(file.string() + ": particle state of the wrong size");
       std::vector<ParticleState> ps(solver.particles().particles());
       for (std::size_t q = 0; q < np; ++q) unpack(a.data() + q * kParticleFields, ps[q]);
+      // Sub-grid lubrication's film gap (collision.hpp); without it restore_particles derives it.
+      const std::vector<double> lub = k.has("lub_gaps") ? k.array("lub_gaps") : std::vector<double>(np, 0.0);
+      for (std::size_t q = 0; q < np && q < lub.size(); ++q) ps[q].lub_gap = lub[q];
       solver.restore_particles(ps, collisions ? unpack_contacts(k.array("contacts")) : std::vector<Contact>{});
     }
     if (frame.enabled()) {
@@ -243,7 +246,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       throw InputError(from.string() + ": written by an older bouncekit (no branch hash); rerun the parent");
     if (k.text("branch_hash") != c.branch_hash)
       throw InputError(from.string() + ": written for another case; a branch may change only collision.h_min, "
-                       "collision.e_dc and [output] (branch hash " + k.text("branch_hash") + ", this case file " +
+                       "collision.e_dc, collision.lubrication_cutoff and [output] (branch hash " + k.text("branch_hash") + ", this case file " +
                        c.branch_hash + ")");
     if (!collisions) throw InputError(from.string() + ": a branch changes the contact parameters: the case has no [collision]");
     if (!k.array("contacts").empty())
@@ -256,16 +259,18 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     const CollisionSettings& col = c.simple.collision;
     double r_min = std::numeric_limits<double>::infinity();
     for (const auto& q : c.particles) r_min = std::min(r_min, q.radius);
-    const double h_old = k.real("h_min"), h_new = col.h_min;
     CollisionSettings old = col;
-    old.h_min = h_old;
+    old.h_min = k.real("h_min");
+    // Sub-grid lubrication acts below its cutoff: that gap counts as h_min does.
+    const double h_old = std::max(old.h_min, k.has("lubrication_cutoff") ? k.real("lubrication_cutoff") : 0.0),
+                 h_new = std::max(col.h_min, col.lubrication_cutoff);
     const double reach = 4 * (c.dt ? *c.dt : c.dt_max) * tot.max_speed + 4 * std::max(old.window(r_min), col.window(r_min));
     if (!(tot.min_gap - std::max(h_old, h_new) > reach))
       throw InputError(from.string() + ": branched too late: the smallest gap so far, " + fmt_g(tot.min_gap) +
-                       ", is within " + fmt_g(reach) + " (4 dt x the largest speed + 4 catch windows) of h_min " +
+                       ", is within " + fmt_g(reach) + " (4 dt x the largest speed + 4 catch windows) of h_min or the lubrication cutoff " +
                        fmt_g(std::max(h_old, h_new)) + "; take the parent's checkpoint earlier");
     branched = from.string() + " (step " + std::to_string(s.step) + ", t = " + fmt_g(s.t) + ", h_min " +
-               fmt_g(h_old) + ", e_dc " + fmt_g(k.real("e_dc")) + ", physics hash " + k.text("case_hash") + ")";
+               fmt_g(old.h_min) + ", e_dc " + fmt_g(k.real("e_dc")) + ", physics hash " + k.text("case_hash") + ")";
   }
 
   std::vector<std::string> comments{std::string("bouncekit ") + version_string() + ": bouncekit cfd " + c.file.string(),
@@ -301,6 +306,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     k.set("branch_hash", c.branch_hash);
     k.set("h_min", c.simple.collision.h_min);
     k.set("e_dc", c.simple.collision.e_dc);
+    k.set("lubrication_cutoff", c.simple.collision.lubrication_cutoff);
     k.set("min_gap", tot.min_gap);
     k.set("max_speed", tot.max_speed);
     k.set("code_version", std::string(version_string()));
@@ -313,6 +319,9 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       std::vector<double> a(np * kParticleFields);
       for (std::size_t q = 0; q < np; ++q) pack(solver.particles().particles()[q], a.data() + q * kParticleFields);
       k.set("particles", a);
+      std::vector<double> lub(np);
+      for (std::size_t q = 0; q < np; ++q) lub[q] = solver.particles().particles()[q].lub_gap;
+      k.set("lub_gaps", lub);
     }
     if (collisions) k.set("contacts", pack_contacts(solver.particles().contacts()));
     if (frame.enabled()) k.set("frame", std::vector<double>{frame.offset(), frame.velocity()});

@@ -127,7 +127,7 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
       explicit_part(grid_, bc_old_, mat_, s, dt, set_.momentum.theta, body ? &*body : nullptr);
   apply_boundary_velocity(grid_, bc_, s.u, s.v);
   rep.seconds_momentum += since(t0);
-  particles_.begin_step();
+  particles_.begin_step(dt);
   const int max_outer = particles_.tight_iteration() ? 10 * set_.max_outer : set_.max_outer;
   for (int k = 1; k <= max_outer; ++k) {
     const XFaceField uk = s.u;

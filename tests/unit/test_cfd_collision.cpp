@@ -23,6 +23,8 @@
 // 9. A disc at rest inside the catch window that gravity pushes past
 //    the wall within one step: the step is redone shorter and the contact
 //    caught (it was stopped as "leaving the domain" before).
+// 10. Sub-grid lubrication (lubrication_cutoff, not in the paper): the film's
+//    impulse below the cutoff on the approach and on the rebound, and its input.
 #define BOOST_TEST_MODULE cfd_collision
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
@@ -423,4 +425,112 @@ BOOST_AUTO_TEST_CASE(drain_wall_layer_is_in_the_hashes) {
   BOOST_TEST(!c.simple.collision.drain_wall_layer);
   BOOST_TEST(c.physics_hash != a.physics_hash);
   BOOST_TEST(c.branch_hash != a.branch_hash);
+}
+
+// 10. Sub-grid lubrication ([collision] lubrication_cutoff, collision.hpp).
+//    A sphere 10x denser than steel thrown at the wall at 20 cm/s without
+//    gravity, d/h 16, with and without the film force below h_c = half a cell.
+//    The film's impulse, 6 pi mu a^2 [ln(h_c/h_min) - (1 - h_min/h_c)], is
+//    exact in h: each step takes it over its own displacement. So the approach
+//    velocity at the contact differs by J/M, and after a rebound with
+//    e_dc = 1 the velocity once past h_c again by (1 + e_dc) J/M (the film
+//    integral restarts at the contact's gap, not where the jump step ended).
+//    80 SIMPLE iterations per step (the case's 20 leave the loop unconverged).
+//    Tolerance 5%: measured, the approach's difference is 4.8, 3.0 and 2.3%
+//    short of J/M with 20, 80 and 300 iterations; the part left at 300 is the
+//    same at rho_p 78 and 780, so it is not the added mass (1% at 78, 0.1% at
+//    780). A likely cause is the sphere's cap inside the wall's drained first
+//    cell layer, which the force does not act on (1.1% of its volume at half a
+//    cell). (At rho_p/rho_f 834 the loop does not converge after the jump
+//    and the sphere gains speed, +5% in a ms: rho_p 78 here, ratio 83.)
+BOOST_AUTO_TEST_CASE(sub_grid_lubrication_adds_the_films_impulse) {
+  test::TempDir dir;
+  auto text_for = [&](const std::string& lub) {
+    std::string text = test::read_text(bounce_case(dir.path(), "base", 1.0, 0.006));
+    auto replace = [&](const std::string& from, const std::string& to) {
+      const auto k = text.find(from);
+      BOOST_REQUIRE(k != std::string::npos);
+      text.replace(k, from.size(), to);
+    };
+    replace("\nz = -981.0", "\nz = 0.0");
+    replace("max_outer = 20", "max_outer = 80");
+    replace("\ndensity = 7.8\nz = 0.6", "\ndensity = 78.0\nz = 0.2\nu = -20.0");
+    if (!lub.empty()) replace("\ne_dc = ", "\nlubrication_cutoff = " + lub + "\ne_dc = ");
+    return text;
+  };
+  constexpr double kCut = 0.009375, kMu = 0.1, kA = 0.15;
+  const double M = 78.0 * 4.0 / 3.0 * std::numbers::pi * kA * kA * kA;
+  const double J = 6 * std::numbers::pi * kMu * kA * kA * (std::log(kCut / kHmin) - (1 - kHmin / kCut));
+  struct Out {
+    Contact c;
+    double u_out = 0;  // the first velocity with the gap past 2 h_c after the contact
+  };
+  auto run = [&](const std::string& name, const std::string& lub) {
+    test::write_text(dir / (name + ".toml"), text_for(lub));
+    RunOptions o;
+    o.out = dir / name;
+    o.quiet = true;
+    run_case(load_case(dir / (name + ".toml")), o);
+    Out r;
+    const auto cs = read_contacts(o.out);
+    BOOST_REQUIRE(cs.size() == 1u);
+    r.c = cs[0];
+    const Series s = read_series(o.out);
+    for (std::size_t k = 0; k < s.t.size(); ++k)
+      if (s.t[k] > r.c.t_start && s.gap[k] > 2 * kCut) {
+        r.u_out = s.u[k];
+        break;
+      }
+    BOOST_REQUIRE(r.u_out > 0);
+    return r;
+  };
+  const Out dry = run("dry", ""), wet = run("wet", "0.009375");
+  BOOST_TEST_MESSAGE("film impulse J/M = " << J / M << " cm/s; approach: " << (wet.c.w_pre - dry.c.w_pre)
+                     << ", out: " << (dry.u_out - wet.u_out));
+  BOOST_TEST(std::abs(std::abs(wet.c.w_pre - dry.c.w_pre) - J / M) <= 0.05 * J / M);
+  BOOST_TEST(std::abs((dry.u_out - wet.u_out) - 2 * J / M) <= 0.05 * 2 * J / M);
+  // Caught as without it, never below the window.
+  BOOST_TEST(std::abs(wet.c.gap_start - kHmin) <= kWindow);
+}
+
+// lubrication_cutoff: in both hashes only when set, not in the branch hash;
+// refused in planar runs and above the radius.
+BOOST_AUTO_TEST_CASE(lubrication_cutoff_input) {
+  test::TempDir dir;
+  const fs::path f = bounce_case(dir.path(), "dry", 0.97, 0.05);
+  const CfdCase a = load_case(f);
+  std::string text = test::read_text(f);
+  text.replace(text.find("\ne_dc = "), 1, "\nlubrication_cutoff = 0.001\n");
+  test::write_text(dir / "wet.toml", text);
+  const CfdCase b = load_case(dir / "wet.toml");
+  BOOST_TEST(b.simple.collision.lubrication_cutoff == 0.001);
+  BOOST_TEST(b.physics_hash != a.physics_hash);
+  BOOST_TEST(b.branch_hash == a.branch_hash);
+  std::string big = text;
+  big.replace(big.find("lubrication_cutoff = 0.001"), std::string("lubrication_cutoff = 0.001").size(),
+              "lubrication_cutoff = 0.5");
+  test::write_text(dir / "big.toml", big);
+  try {
+    load_case(dir / "big.toml");
+    BOOST_FAIL("no error for a cutoff above the radius");
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    BOOST_TEST(w.find("key 'collision.lubrication_cutoff': value 0.5 outside accepted range") != std::string::npos, w);
+  }
+  std::string planar = text;
+  planar.replace(planar.find("\"axisymmetric\""), std::string("\"axisymmetric\"").size(), "\"planar\"");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"[grid.z]", "[grid.x]"}, {"[grid.r]", "[grid.y]"},
+                                 {"\nz = -981.0", "\ny = -981.0"}, {"\nz = 0.6", "\nx = 0.6\ny = 1.0"},
+                                 {"\"symmetry_axis\"", "\"wall\""}})
+    planar.replace(planar.find(from), from.size(), to);
+  test::write_text(dir / "planar.toml", planar);
+  try {
+    load_case(dir / "planar.toml");
+    BOOST_FAIL("no error for lubrication in a planar case");
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    BOOST_TEST(w.find("key 'collision.lubrication_cutoff': sub-grid lubrication is for a sphere and a wall in axisymmetric") !=
+                   std::string::npos,
+               w);
+  }
 }

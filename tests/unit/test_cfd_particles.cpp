@@ -269,10 +269,10 @@ BOOST_AUTO_TEST_CASE(a_particle_leaving_through_an_open_side_is_named) {
   Material m(g, 1.0, 0.01);
   ps.fill_density(g, m);
   const FlowState s(g);
-  ps.begin_step();
+  ps.begin_step(0.05);
   ps.end_step(g, m, s, 0.05, 0.05);  // bottom at 0.05: still inside
   try {
-    ps.begin_step();
+    ps.begin_step(0.1);
     ps.end_step(g, m, s, 0.1, 0.15);  // bottom at -0.05
     BOOST_FAIL("no error for a disc below the outflow");
   } catch (const NumericalError& e) {

@@ -49,12 +49,13 @@ const std::vector<std::pair<std::string, std::string>> kQuickGrid = {
      "cells = 25, ratio = 1.1}]"},
     {"\ndt = 5e-5\n", "\ndt = 1e-4\n"}};
 
-cfd::CfdCase load_variant(const ParameterSet& p, double h_min, bool full, const fs::path& dir) {
+cfd::CfdCase load_variant(const ParameterSet& p, double h_min, bool full, const fs::path& dir, double cutoff = 0) {
   CaseVariant v;
   if (!full) v.replace = kQuickGrid;
   v.replace.push_back({"\ndensity = 7.8\n", "\ndensity = " + fmt_g(p.rho_p, 8) + "\n"});
   v.replace.push_back({"\nviscosity = 0.1\n", "\nviscosity = " + fmt_g(p.mu, 8) + "\n"});
   v.replace.push_back({"\nh_min = 3.02e-5\n", "\nh_min = " + fmt_g(h_min, 8) + "\n"});
+  if (cutoff > 0) v.replace.push_back({"\ne_dc = 0.97\n", "\nlubrication_cutoff = " + fmt_g(cutoff, 8) + "\ne_dc = 0.97\n"});
   v.t_end = 0.06;  // a bound: the runs stop 1.5 ms after their contact
   return load_case_variant(fs::path(BOUNCEKIT_CASES_DIR) / "bounce-roughness.toml", v, dir);
 }
@@ -85,11 +86,15 @@ SetRuns run_bounce_set(const ParameterSet& p, bool full, const fs::path& base) {
   auto t0 = clock();
   run(a, ao, "the approach");
   s.approach_seconds = std::chrono::duration<double>(clock() - t0).count();
-  for (double h : p.h_min) {
-    char tag[32];
-    std::snprintf(tag, sizeof tag, "h_min_%.3gum", h * 1e4);
+  s.lub_cutoff = p.lub_cells * bounce_wall_cell(full);
+  std::vector<std::pair<double, double>> branches;  // (h_min, lubrication cutoff)
+  for (double h : p.h_min) branches.emplace_back(h, 0.0);
+  for (double h : p.lub_h_min) branches.emplace_back(h, s.lub_cutoff);
+  for (const auto& [h, cutoff] : branches) {
+    char tag[48];
+    std::snprintf(tag, sizeof tag, cutoff > 0 ? "h_min_%.3gum_lubricated" : "h_min_%.3gum", h * 1e4);
     const fs::path dir = base / tag;
-    const cfd::CfdCase c = load_variant(p, h, full, dir);
+    const cfd::CfdCase c = load_variant(p, h, full, dir, cutoff);
     cfd::RunOptions o;
     o.out = dir / "run";
     o.quiet = true;
@@ -121,7 +126,7 @@ SetRuns run_bounce_set(const ParameterSet& p, bool full, const fs::path& base) {
       for (std::size_t k = 0; k < b.t.size() && !(b.t[k] > b.t_c); ++k) s.v_max = std::max(s.v_max, -b.v[k]);
       s.t_branch = read_csv_columns(ao.out / "timeseries.csv").at("t").back();
     }
-    s.runs.push_back(std::move(b));
+    (cutoff > 0 ? s.lub_runs : s.runs).push_back(std::move(b));
   }
   s.re = kBounceRhoF * s.v_max * kBounceD / p.mu;
   s.st = p.rho_p * s.v_max * kBounceD / (9 * p.mu);
@@ -137,14 +142,16 @@ const BranchRun& SetRuns::at(double h_min) const {
 
 double SetRuns::worst_catch() const {
   double w = 0;
-  for (const BranchRun& b : runs)
-    if (b.contacts > 0) w = std::max(w, std::abs(b.gap_c - b.h_min) / b.h_min);
+  for (const auto* rs : {&runs, &lub_runs})
+    for (const BranchRun& b : *rs)
+      if (b.contacts > 0) w = std::max(w, std::abs(b.gap_c - b.h_min) / b.h_min);
   return w;
 }
 
 std::size_t SetRuns::missing() const {
   std::size_t n = 0;
-  for (const BranchRun& b : runs) n += b.contacts == 0;
+  for (const auto* rs : {&runs, &lub_runs})
+    for (const BranchRun& b : *rs) n += b.contacts == 0;
   return n;
 }
 
@@ -155,6 +162,10 @@ std::string SetRuns::timings() const {
   std::string out = buf;
   for (const BranchRun& b : runs) {
     std::snprintf(buf, sizeof buf, " %.3g um %.1f s;", b.h_min * 1e4, b.seconds);
+    out += buf;
+  }
+  for (const BranchRun& b : lub_runs) {
+    std::snprintf(buf, sizeof buf, " %.3g um lubricated %.1f s;", b.h_min * 1e4, b.seconds);
     out += buf;
   }
   return out;
@@ -179,6 +190,8 @@ const char* bounce_film_note() {
          "eps(1 ms) at St 58, 0.302 um from 0.825 to 0.826 on the --full grid (measured; 0.824 with SIMPLEC and the "
          "viscous pressure term). eps stays well above the paper's 0.5 there and Legendre's correlation at small St.";
 }
+
+double bounce_wall_cell(bool full) { return full ? 3e-4 : 6e-4; }
 
 const char* bounce_grid_text(bool full) {
   return full ? "0.0003 x 0.001 cm at the contact, d/h 32 around the path, dt 5e-5 (the case file)"

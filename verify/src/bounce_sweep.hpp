@@ -22,6 +22,11 @@ struct ParameterSet {
   std::string tag;
   double rho_p, mu, re_paper, st_paper;  // the paper's (or the target) approach Re and impact St
   std::vector<double> h_min;             // cm
+  // Optional: these h_min again with sub-grid lubrication below lub_cells
+  // wall cells ([collision] lubrication_cutoff, not in the paper), branched
+  // from the same approach.
+  std::vector<double> lub_h_min;
+  double lub_cells = 0;
 };
 
 struct BranchRun {
@@ -34,6 +39,8 @@ struct SetRuns {
   ParameterSet set;
   double v_max = 0, re = 0, st = 0, st_star = 0, approach_seconds = 0, t_branch = 0;
   std::vector<BranchRun> runs;
+  double lub_cutoff = 0;               // cm
+  std::vector<BranchRun> lub_runs;     // with sub-grid lubrication (ParameterSet::lub_h_min)
   // The reduced model's e_dt(1 ms) (eq 5.5), released from rest as the CFD's sphere.
   double eps_model(double h_min) const;
   const BranchRun& at(double h_min) const;  // the run at exactly this h_min
@@ -59,5 +66,7 @@ const char* bounce_film_note();
 
 // The grid and step of each mode, for the check summaries.
 const char* bounce_grid_text(bool full);
+// The height of the wall's first cell layer (the film's cell) of each mode, cm.
+double bounce_wall_cell(bool full);
 
 }  // namespace bouncekit::verify

@@ -29,11 +29,21 @@
 // Reported: each eps, against the paper's ~0.5 at 0.302 um, the reduced
 // model's e_dt(1 ms) (eq 5.5 at the same parameters; Re << 1, so it
 // over-predicts the approach speed here) and Legendre's e_dc exp(-35/St*).
-// Measured: in the header of the case file and in the closing note.
+// Not the paper's method: St 58 at 0.302 um once more with the film below
+// two wall cells added ([collision] lubrication_cutoff, cfd collision.hpp).
+// Checked: the approach speed and the eps it takes are its impulse J over
+// M_eff and over M_eff V- (the approach's part cancels from eps). Reported:
+// the speed lost in the first ms after the jump, dry, with the film, by the
+// quasi-steady Stokes drag over the same path, and what the paper's 0.5 needs.
+// Measured (quick / --full): eps(1 ms) 0.835 / 0.825 dry, 0.788 / 0.788 with
+// the film (grid-independent once the film is there); lost in the first ms
+// 2.9 dry and 3.7 with the film against 2.3 (Stokes) and 10.1 (for 0.5) cm/s:
+// no film of a rigid sphere takes the paper's 0.5 out of this rebound.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -49,6 +59,16 @@ namespace fs = std::filesystem;
 
 constexpr double kEpsPaper = 0.5, kHminPaper = 3.02e-5;  // Fig. 13, St 58
 constexpr double kReEffectPaper = 0.045;                 // eps(Re 35) / eps(Re 162) - 1 at St 301, 77 um
+constexpr double kLubCells = 2;                          // the sub-grid film's cutoff, in wall cells
+
+// Quasi-steady Stokes drag of a sphere moving normal to a wall integrated
+// over its path: int_{h0}^{h1} 6 pi mu a lambda(h) dh, the impulse the film
+// takes from it, with Cox & Brenner's (1967) lambda = a/h - (1/5) ln(h/a) +
+// 0.97128 (h << a; 2% from the series at h = 0.13 a).
+double stokes_film_impulse(double mu, double a, double h0, double h1) {
+  auto F = [](double x) { return std::log(x) - 0.2 * (x * std::log(x) - x) + 0.97128 * x; };
+  return 6 * std::numbers::pi * mu * a * a * (F(h1 / a) - F(h0 / a));
+}
 
 }  // namespace
 
@@ -57,9 +77,12 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
                                                : ctx.report_dir / "runs" / "cfd-bounce-roughness";
   const std::vector<double> sweep{3.02e-5, 1.2e-4, 4.8e-4, 1.92e-3, 7.7e-3};
   const double h_re = 7.7e-3;  // the paper's Re comparison
-  const std::vector<ParameterSet> sets{{"St58", 7.8, 0.1, 62.7, 58, sweep},
-                                       {"St301_Re162", 15.635, 0.045665, 162, 301, sweep},
-                                       {"St301_Re35", 72.369, 0.228, 35, 301, {h_re}}};
+  // St 58 at 0.302 um once more with the film below kLubCells wall cells added
+  // (sub-grid lubrication, not the paper's method): how much of eps the
+  // unresolved film can account for.
+  const std::vector<ParameterSet> sets{{"St58", 7.8, 0.1, 62.7, 58, sweep, {kHminPaper}, kLubCells},
+                                       {"St301_Re162", 15.635, 0.045665, 162, 301, sweep, {}, 0},
+                                       {"St301_Re35", 72.369, 0.228, 35, 301, {h_re}, {}, 0}};
   std::vector<SetRuns> series;
   for (const ParameterSet& p : sets) series.push_back(run_bounce_set(p, ctx.full, base / p.tag));
   const SetRuns &s58 = series[0], &s162 = series[1], &s35 = series[2];
@@ -112,6 +135,42 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
   res.items.push_back({"77 um: |Re effect| - St effect (eps(St 301) / eps(St 58) - 1 = " + fmt_g(st_effect, 3) + ")",
                        std::abs(re_effect) - st_effect, 0, NAN, Compare::below,
                        "the paper: Re has a smaller effect on eps than St"});
+  // Sub-grid lubrication (St 58, 0.302 um). eps is V(t_c + 1 ms) / V(t_c-), so the film's
+  // impulse J on the approach cancels from it and only the rebound's stays:
+  // eps falls by J / (M_eff V-), M_eff = M + C_m rho_f V (C_m 1/2).
+  {
+    const BranchRun &dry = s58.at(kHminPaper), &wet = s58.lub_runs.at(0);
+    const double a = 0.5 * kBounceD, vol = std::numbers::pi * kBounceD * kBounceD * kBounceD / 6;
+    const double m_eff = (s58.set.rho_p + kLegendreCm * kBounceRhoF) * vol, hc = s58.lub_cutoff, h = kHminPaper;
+    const double J = 6 * std::numbers::pi * s58.set.mu * a * a * (std::log(hc / h) - (1 - h / hc));
+    const std::string cut = fmt_g(kLubCells) + " wall cells (" + fmt_g(hc * 1e4, 3) + " um)";
+    res.items.push_back({"St58, 0.302 um, sub-grid film below " + cut + ": eps(1 ms)", wet.eps_1ms, kEpsPaper, NAN,
+                         Compare::report, "not the paper's method; the paper's ~0.5"});
+    // 10%: unit.cfd_collision finds the impulse 4.8% short at this case's 20
+    // SIMPLE iterations (3.0% at 80): the loop's convergence; measured here
+    // 5.5% (quick), the resolved flow's response to the slower sphere on top.
+    res.items.push_back({"St58, 0.302 um: approach speed the sub-grid film took / (J / M_eff)",
+                         (dry.v_c - wet.v_c) / (J / m_eff), 1.0, 0.10, Compare::rel,
+                         "its impulse J = 6 pi mu a^2 [ln(h_c/h_min) - (1 - h_min/h_c)]"});
+    res.items.push_back({"St58, 0.302 um: eps the sub-grid film took / (J / (M_eff V-))",
+                         (dry.eps_1ms - wet.eps_1ms) / (J / (m_eff * wet.v_c)), 1.0, 0.15, Compare::rel,
+                         "only the rebound's film counts in eps; 15%: a difference of two eps"});
+    // The speed lost in the first ms after the jump, against what the paper's 0.5 needs.
+    auto lost = [&](const BranchRun& b) { return kBounceEdc * b.v_c - b.eps_1ms * b.v_c; };
+    double h1 = h;  // the gap 1 ms after the contact
+    for (std::size_t k = 1; k < wet.t.size(); ++k)
+      if (wet.t[k] > wet.t_c && wet.t[k - 1] < wet.t_c + 1e-3)
+        h1 += 0.5 * (wet.v[k] + wet.v[k - 1]) * (std::min(wet.t[k], wet.t_c + 1e-3) - std::max(wet.t[k - 1], wet.t_c));
+    const double stokes = stokes_film_impulse(s58.set.mu, a, h, h1) / m_eff;
+    res.items.push_back({"St58, 0.302 um: speed lost in the first ms after the jump, CFD [cm/s]", lost(dry), NAN, NAN,
+                         Compare::report, "0.97 V- - V(t_c + 1 ms)"});
+    res.items.push_back({"the same with the sub-grid film [cm/s]", lost(wet), NAN, NAN, Compare::report, ""});
+    res.items.push_back({"the same, quasi-steady Stokes drag (Brenner) from h_min to h(t_c + 1 ms) = " +
+                             fmt_g(h1 * 1e4, 3) + " um [cm/s]",
+                         stokes, NAN, NAN, Compare::report, "int 6 pi mu a lambda dh / M_eff"});
+    res.items.push_back({"the same, needed for the paper's eps 0.5 [cm/s]", (kBounceEdc - kEpsPaper) * dry.v_c, NAN,
+                         NAN, Compare::report, "(0.97 - 0.5) V-"});
+  }
   res.items.push_back({"St 58: Legendre e_dc exp(-35/St*) at St* " + fmt_g(s58.st_star, 3),
                        kBounceEdc * std::exp(-kLegendreBeta / s58.st_star), NAN, NAN, Compare::report,
                        "the correlation (eq 5.3), no h_min dependence"});
@@ -136,6 +195,11 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
     }
     std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", kHminPaper * 1e4, kEpsPaper);
     dat += buf;
+    dat += "\n\n";
+    for (const BranchRun& b : s58.lub_runs) {
+      std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", b.h_min * 1e4, b.eps_1ms);
+      dat += buf;
+    }
     Figure f;
     f.title = "Effective restitution against roughness (cf. paper Fig. 13)";
     f.xlabel = "h_min [um]";
@@ -152,6 +216,8 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
                 {"cfd_bounce_roughness.dat", "1:2", "reduced model, St 58 parameters", "lines dt 2 lw 2", "index 3"},
                 {"cfd_bounce_roughness.dat", "1:2", "reduced model, St 301 parameters", "lines dt 2 lw 2", "index 4"},
                 {"cfd_bounce_roughness.dat", "1:2", "the paper, St 58", "points pt 3 ps 2", "index 5"},
+                {"cfd_bounce_roughness.dat", "1:2", "CFD, St 58, sub-grid film below 2 wall cells", "points pt 11 ps 2",
+                 "index 6"},
                 {"", leg58, "Legendre et al. 2006, St 58", "lines dt 3 lw 1", ""},
                 {"", buf, "Legendre et al. 2006, St 301", "lines dt 3 lw 1", ""}};
     res.figures.push_back(draw_figure(ctx, "cfd_bounce_roughness.dat", dat, "cfd_bounce_roughness.png", f,

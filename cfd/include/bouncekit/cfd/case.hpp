@@ -23,7 +23,9 @@
 //   [dlm]     relaxation = 0.5, tol = 1e-6, min_fraction = 0   (the rigidity iteration, particles.hpp; optional)
 //   [collision] h_min = 2.5e-5, e_dc = 0.0 (+ catch_fraction = 0.01, drain_wall_layer = true)   (optional:
 //             contact, paper §4, collision.hpp; h_min the roughness height, 0 for smooth particles; e_dc the
-//             dry restitution; drain_wall_layer = false forces a wall's first cell layer too)
+//             dry restitution; drain_wall_layer = false forces a wall's first cell layer too;
+//             lubrication_cutoff = h_c adds the film force a sphere's grid misses below h_c, not in
+//             the paper, off by default: collision.hpp)
 //   [frame]   follow = 1, axis = "y", relaxation = 20   (optional: a domain moving with particle `follow`
 //             along `axis`, moving_frame.hpp; walls along the axis, inflow upstream, outflow downstream)
 #include <cstdint>
@@ -66,7 +68,7 @@ struct CfdCase {
   // max_steps), so a run may be extended with --resume.
   std::vector<std::pair<std::string, std::string>> parameters;
   std::string physics_hash;  // FNV-1a 64 of the parameters, hex
-  // The same without collision.h_min, collision.e_dc and the output
+  // The same without collision.h_min, collision.e_dc, collision.lubrication_cutoff and the output
   // intervals (which do not change the solution): a run may branch
   // from another's checkpoint taken before any contact (RunOptions::branch_from).
   std::string branch_hash;

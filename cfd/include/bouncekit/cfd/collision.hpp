@@ -41,6 +41,17 @@ struct CollisionSettings {
   // compute_cover): the film below a cell drains through it. false forces
   // every face the body covers, as the paper's DLM does.
   bool drain_wall_layer = true;
+  // Sub-grid lubrication, not in the paper (0: off, the paper's method). A
+  // sphere's film force against a wall is 6 pi mu a^2 U / h for h << a
+  // (Brenner 1961, leading term); the grid resolves it only down to a gap of
+  // a cell or so. For h_min <= h < lubrication_cutoff the missing part,
+  //   F = -6 pi mu a^2 U (1/h - 1/h_c),   h_c = lubrication_cutoff,
+  // is added to the sphere (particles.cpp, lubricate). F dt = -6 pi mu a^2
+  // (1/h - 1/h_c) dh is exact in h, so each step takes the integral over its
+  // own displacement, however few steps the film is crossed in. It resists
+  // approach and separation alike (dissipative, no repulsion, no stiffness).
+  // Axisymmetric runs, sphere and an axial wall only.
+  double lubrication_cutoff = 0;
   void validate() const;
   double window(double r_min) const { return catch_fraction * (h_min > 0 ? h_min : 1e-3 * r_min); }
 };

@@ -92,6 +92,10 @@ struct ParticleState {
   double mass = 0, volume = 0, inertia = 0;       // of the discrete particle (per radian in axisymmetric runs)
   double gap = 0;                    // to the nearest wall or particle surface
   double contact_force = 0;          // sum of N over its active contacts (> 0: pushed away), eq 4.6
+  // Sub-grid lubrication (CollisionSettings::lubrication_cutoff): the gap to
+  // the nearest axial wall its film integral has reached (it stays put while
+  // in contact, so the integral after a rebound starts at the contact's gap).
+  double lub_gap = 0;
 };
 
 struct RigiditySettings {
@@ -175,8 +179,8 @@ class ParticleSystem {
   void fill_density(const Grid& g, Material& m) const;
   // Sets u = u_P on the faces the particles cover (a rigid initial state).
   void impose_rigid_velocity(const Grid& g, FlowState& s) const;
-  // Start of a time step: remembers U^n, omega^n for the force and the position update.
-  void begin_step();
+  // Start of a time step of length dt: remembers U^n, omega^n for the force and the position update.
+  void begin_step(double dt);
   // A Galilean change of frame: adds du to every particle's velocity along
   // axis 1 or 2 (and to the remembered U^n, so that M dU/dt is unchanged).
   void shift_velocity(int axis, double du);
@@ -243,6 +247,16 @@ class ParticleSystem {
     rigid_fit(s.u, s.v, k, U1, U2, W);
   }
   double gap_of(std::size_t k) const;
+  // Sub-grid lubrication (collision.hpp): the nearest axial wall of particle
+  // k, s = +1 below it (h = c1 - R - lo1) or -1 above it, and the gap h.
+  void axial_wall(std::size_t k, double& s, double& h) const;
+  // The film force the grid misses over this step (whole body, along axis 1),
+  // from the gap reached so far to the one at the end of the step.
+  double lubrication_force(std::size_t k, double mu) const;
+  // Adds the change of that force to the particle's cover (a uniform
+  // acceleration, like gravity), so that it acts on the body.
+  void lubricate(const Grid& g, const Material& m, FlowState& s);
+  void add_axial_force(const Grid& g, const Cover& c, double rho_p, double F, XFaceField& fx) const;
 
   Geometry geometry_ = Geometry::planar;
   Boundary bc_;
@@ -257,6 +271,9 @@ class ParticleSystem {
   double window_ = 0;                             // the catch window (collision.hpp)
   std::vector<Contact> contacts_;
   std::vector<double> gap0_;  // approaches()' gaps at the start of the step
+  double dt_ = 0;                                  // this step's length (begin_step)
+  std::vector<double> lub_force_;                  // the film force applied in this step (on the cover)
+  std::vector<char> lub_active_;                   // free and not in contact at the start of the step
   double overshoot_ = 0;  // > 0 after a step that went past the window: the factor for dt
   std::vector<std::vector<double>> qu_, qv_;      // scratch: each particle's increments on its cover
   CellField phi_cell_;
