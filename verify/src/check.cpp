@@ -149,7 +149,7 @@ const std::vector<Check>& all_checks() {
         {"cfd-settling-cylinder", 265}, {"cfd-sphere-wall-drag", 92}, {"cfd-feng-sedimentation", 71},
         {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
         {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3},
-        {"cfd-sphere-wall-bounce", 38}, {"cfd-bounce-roughness", 55}, {"cfd-bounce-stokes", 45}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9},
+        {"cfd-sphere-wall-bounce", 38}, {"cfd-bounce-roughness", 62}, {"cfd-bounce-stokes", 45}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9},
         {"cfd-dkt-uhlmann", 92},       {"cfd-singh2003", 50},   {"cfd-vs-reduced-lowre", 19}, {"cfd-roughness-slope", 46}, {"cfd-legendre-beta", 46},
         {"cfd-dkt-glowinski", 60},     {"cfd-vortex-eames-dalziel", 136}, {"cfd-vortex-falling", 62}};
     for (Check& c : v)
