@@ -17,7 +17,8 @@
 //    contact records and the trajectory are bit-identical.
 // 7. A branch (RunOptions::branch_from) from a checkpoint before the contact,
 //    with another e_dc and h_min: bit-identical to the run made from the start;
-//    refused after a contact, too close to h_min, and for another case.
+//    refused after a contact, too close to h_min or to a lubrication cutoff,
+//    and for another case.
 // 8. RunOptions::stop_after ends a run after the first step that meets it,
 //    with the end's checkpoint and the summary status "stopped".
 // 9. A disc at rest inside the catch window that gravity pushes past
@@ -321,6 +322,16 @@ BOOST_AUTO_TEST_CASE(branch_before_contact_is_bit_identical) {
   BOOST_CHECK_EXCEPTION(
       run_case(load_case(bounce_case(dir.path(), "other", 0.5, 0.04, 0, 100000, "7.7e-3", "0.11")), o), InputError,
       says("may change only collision.h_min"));
+  // A lubrication cutoff counts as h_min does: 0.12 cm is within the reach of the parent's gap 0.13 cm.
+  {
+    const fs::path f = bounce_case(dir.path(), "wet", 0.5, 0.04);
+    std::string text = test::read_text(f);
+    text.replace(text.find("\ne_dc = "), 1, "\nlubrication_cutoff = 0.12\n");
+    test::write_text(f, text);
+    o.out = dir / "wet";
+    o.branch_from = dir / "parent" / "checkpoint.bkc";
+    BOOST_CHECK_EXCEPTION(run_case(load_case(f), o), InputError, says("of h_min or the lubrication cutoff 0.12"));
+  }
   for (const auto& [t_parent, why] : {std::pair{0.037, "had a contact"}, std::pair{0.0359, "branched too late"}}) {
     RunOptions p;
     p.quiet = true;
