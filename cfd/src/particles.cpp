@@ -361,7 +361,6 @@ void ParticleSystem::lubricate(const Grid& g, const Material& m, FlowState& s) {
     if (!lub_active_[k]) continue;
     const double F = lubrication_force(k, m.mu), dF = F - lub_force_[k];
     if (dF == 0) continue;
-    // A uniform acceleration a on the cover: rho_P phi a on each u-face, sum = dF.
     add_axial_force(g, cover_[k], p_[k].spec.density, dF, s.fx);
     lub_force_[k] = F;
   }
