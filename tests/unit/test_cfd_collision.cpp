@@ -139,16 +139,24 @@ BOOST_AUTO_TEST_CASE(contacts_round_trip_through_a_checkpoint) {
 
 namespace {
 
+// Replaces the first `from` in text (which must be there).
+void replace_in(std::string& text, const std::string& from, const std::string& to) {
+  const auto k = text.find(from);
+  BOOST_REQUIRE(k != std::string::npos);
+  text.replace(k, from.size(), to);
+}
+
+// An InputError whose message has `what` (for BOOST_CHECK_EXCEPTION).
+auto says(const char* what) {
+  return [what](const InputError& e) { return std::string(e.what()).find(what) != std::string::npos; };
+}
+
 // The case file with e_dc and t_end replaced (and a checkpoint interval, a step limit).
 fs::path bounce_case(const fs::path& dir, const std::string& name, double e_dc, double t_end, int checkpoint = 0,
                      long max_steps = 100000, const std::string& h_min = "3.02e-5",
                      const std::string& viscosity = "0.1") {
   std::string text = test::read_text(fs::path(BOUNCEKIT_TEST_DATA_DIR) / ".." / "verify" / "cases" / "sphere-wall-bounce.toml");
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const auto k = text.find(from);
-    BOOST_REQUIRE(k != std::string::npos);
-    text.replace(k, from.size(), to);
-  };
+  auto replace = [&](const std::string& from, const std::string& to) { replace_in(text, from, to); };
   replace("\ne_dc = 0.97", "\ne_dc = " + std::to_string(e_dc));
   replace("\nt_end = 0.09", "\nt_end = " + std::to_string(t_end) + "\nmax_steps = " + std::to_string(max_steps));
   replace("timeseries = 1", "timeseries = 1\ncheckpoint = " + std::to_string(checkpoint));
@@ -316,9 +324,6 @@ BOOST_AUTO_TEST_CASE(branch_before_contact_is_bit_identical) {
   // parent stopped 1e-4 s before its contact (gap 2e-3 cm, within the 4 dt x
   // 22 cm/s = 0.018 cm of reach).
   o.out = dir / "other";
-  auto says = [](const char* what) {
-    return [what](const InputError& e) { return std::string(e.what()).find(what) != std::string::npos; };
-  };
   BOOST_CHECK_EXCEPTION(
       run_case(load_case(bounce_case(dir.path(), "other", 0.5, 0.04, 0, 100000, "7.7e-3", "0.11")), o), InputError,
       says("may change only collision.h_min"));
@@ -458,11 +463,7 @@ BOOST_AUTO_TEST_CASE(sub_grid_lubrication_adds_the_films_impulse) {
   test::TempDir dir;
   auto text_for = [&](const std::string& lub) {
     std::string text = test::read_text(bounce_case(dir.path(), "base", 1.0, 0.006));
-    auto replace = [&](const std::string& from, const std::string& to) {
-      const auto k = text.find(from);
-      BOOST_REQUIRE(k != std::string::npos);
-      text.replace(k, from.size(), to);
-    };
+    auto replace = [&](const std::string& from, const std::string& to) { replace_in(text, from, to); };
     replace("\nz = -981.0", "\nz = 0.0");
     replace("max_outer = 20", "max_outer = 80");
     replace("\ndensity = 7.8\nz = 0.6", "\ndensity = 78.0\nz = 0.2\nu = -20.0");
@@ -518,30 +519,17 @@ BOOST_AUTO_TEST_CASE(lubrication_cutoff_input) {
   BOOST_TEST(b.physics_hash != a.physics_hash);
   BOOST_TEST(b.branch_hash == a.branch_hash);
   std::string big = text;
-  big.replace(big.find("lubrication_cutoff = 0.001"), std::string("lubrication_cutoff = 0.001").size(),
-              "lubrication_cutoff = 0.5");
+  replace_in(big, "lubrication_cutoff = 0.001", "lubrication_cutoff = 0.5");
   test::write_text(dir / "big.toml", big);
-  try {
-    load_case(dir / "big.toml");
-    BOOST_FAIL("no error for a cutoff above the radius");
-  } catch (const InputError& e) {
-    const std::string w = e.what();
-    BOOST_TEST(w.find("key 'collision.lubrication_cutoff': value 0.5 outside accepted range") != std::string::npos, w);
-  }
+  BOOST_CHECK_EXCEPTION(load_case(dir / "big.toml"), InputError,
+                        says("key 'collision.lubrication_cutoff': value 0.5 outside accepted range"));
   std::string planar = text;
-  planar.replace(planar.find("\"axisymmetric\""), std::string("\"axisymmetric\"").size(), "\"planar\"");
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"[grid.z]", "[grid.x]"}, {"[grid.r]", "[grid.y]"},
-                                 {"\nz = -981.0", "\ny = -981.0"}, {"\nz = 0.6", "\nx = 0.6\ny = 1.0"},
-                                 {"\"symmetry_axis\"", "\"wall\""}})
-    planar.replace(planar.find(from), from.size(), to);
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\"axisymmetric\"", "\"planar\""},
+                                 {"[grid.z]", "[grid.x]"}, {"[grid.r]", "[grid.y]"}, {"\nz = -981.0", "\ny = -981.0"},
+                                 {"\nz = 0.6", "\nx = 0.6\ny = 1.0"}, {"\"symmetry_axis\"", "\"wall\""}})
+    replace_in(planar, from, to);
   test::write_text(dir / "planar.toml", planar);
-  try {
-    load_case(dir / "planar.toml");
-    BOOST_FAIL("no error for lubrication in a planar case");
-  } catch (const InputError& e) {
-    const std::string w = e.what();
-    BOOST_TEST(w.find("key 'collision.lubrication_cutoff': sub-grid lubrication is for a sphere and a wall in axisymmetric") !=
-                   std::string::npos,
-               w);
-  }
+  BOOST_CHECK_EXCEPTION(
+      load_case(dir / "planar.toml"), InputError,
+      says("key 'collision.lubrication_cutoff': sub-grid lubrication is for a sphere and a wall in axisymmetric"));
 }
