@@ -1,32 +1,64 @@
 #include "bouncekit/cfd/momentum.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
 namespace bouncekit::cfd {
 namespace {
 
-// Quadratic (Lagrange) through (x0,f0), (x1,f1), (x2,f2), evaluated at x.
-inline double quad(double x0, double f0, double x1, double f1, double x2, double f2, double x) {
-  return f0 * (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2)) + f1 * (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2)) +
-         f2 * (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
-}
-inline double lin(double x1, double f1, double x2, double f2, double x) {
-  return f1 + (f2 - f1) * (x - x1) / (x2 - x1);
-}
-
-// QUICK minus upwind on the face between nodes k and k+1 of a line of
-// `n` nodes, for a signed flux F along the line (F >= 0: from k to k+1).
-template <class Pos, class Val>
-inline double quick_minus_upwind(const Pos& pos, const Val& val, int n, int k, double xf, double F) {
-  if (F >= 0) {
-    if (k - 1 < 0) return lin(pos(k), val(k), pos(k + 1), val(k + 1), xf) - val(k);
-    return quad(pos(k - 1), val(k - 1), pos(k), val(k), pos(k + 1), val(k + 1), xf) - val(k);
+// The QUICK - upwind face value of one line of nodes as weights of three
+// nodes. The weights depend on the node and face positions only, which are
+// fixed for a run, so they are built once per call for each line (O(nx + ny))
+// instead of at every face of every iterate.
+//
+// Face k lies between nodes k and k+1 of a line of n nodes. For a flux from
+// k to k+1 (F >= 0) the face value is the quadratic through nodes k-1, k, k+1
+// evaluated at the face, minus the upwind value u_k; from k+1 to k, through
+// k+2, k+1, k, minus u_{k+1}. Where the second upstream node does not exist,
+// the face value is linear in the two nodes (weight 0 on the missing one).
+class QuickLine {
+ public:
+  template <class Pos, class FacePos>
+  QuickLine(int n, const Pos& pos, const FacePos& face) : n_(n), pos_(std::size_t(std::max(n - 1, 0))), neg_(pos_.size()) {
+    for (int k = 0; k + 1 < n; ++k) {
+      const double xf = face(k), x0 = pos(k), x1 = pos(k + 1);
+      const double t = (xf - x0) / (x1 - x0);
+      if (k - 1 < 0) {
+        pos_[k] = {0.0, -t, t};
+      } else {
+        const auto w = lagrange(pos(k - 1), x0, x1, xf);
+        pos_[k] = {w[0], w[1] - 1.0, w[2]};
+      }
+      if (k + 2 >= n) {
+        neg_[k] = {0.0, t - 1.0, 1.0 - t};
+      } else {
+        const auto w = lagrange(pos(k + 2), x1, x0, xf);
+        neg_[k] = {w[0], w[1] - 1.0, w[2]};
+      }
+    }
   }
-  if (k + 2 >= n) return lin(pos(k), val(k), pos(k + 1), val(k + 1), xf) - val(k + 1);
-  return quad(pos(k + 2), val(k + 2), pos(k + 1), val(k + 1), pos(k), val(k), xf) - val(k + 1);
-}
+  // QUICK - upwind on face k for the signed flux F, node values val(m).
+  template <class Val>
+  double operator()(const Val& val, int k, double F) const {
+    if (F >= 0) {
+      const auto& w = pos_[std::size_t(k)];
+      return w[0] * val(k > 0 ? k - 1 : k) + w[1] * val(k) + w[2] * val(k + 1);
+    }
+    const auto& w = neg_[std::size_t(k)];
+    return w[0] * val(k + 2 < n_ ? k + 2 : k + 1) + w[1] * val(k + 1) + w[2] * val(k);
+  }
+
+ private:
+  // Lagrange weights at x of the quadratic through a, b, c.
+  static std::array<double, 3> lagrange(double a, double b, double c, double x) {
+    return {(x - b) * (x - c) / ((a - b) * (a - c)), (x - a) * (x - c) / ((b - a) * (b - c)),
+            (x - a) * (x - b) / ((c - a) * (c - b))};
+  }
+  int n_;
+  std::vector<std::array<double, 3>> pos_, neg_;
+};
 
 // One face of a momentum control volume, seen from its node P.
 struct Face {
@@ -61,6 +93,36 @@ inline int wrap_shift(int k, int n) { return (k - wrap_index(k, n)) / n; }
 // Periodic in axis 1: the distance between the centres of cells nx-1 and 0 across the seam.
 inline double seam_gap(const Axis& X) { return 0.5 * (X.width(X.cells() - 1) + X.width(0)); }
 
+// The QUICK lines of the u and v nodes along each axis (see u_faces and
+// v_faces for the node numbering). Periodic in axis 1, a line along x is four
+// periods long, node m standing for node m - nx shifted by whole periods.
+struct QuickTables {
+  QuickLine ux, uy, vx, vy;
+};
+
+QuickTables quick_tables(const Grid& g, const Boundary& bc) {
+  const Axis &X = g.x(), &Y = g.y();
+  const int nx = g.nx(), ny = g.ny();
+  const double L = X.hi() - X.lo();
+  const bool axis = bc.axis_south();
+  auto periodic = [&](const std::vector<double>& at, int k) { return at[wrap_index(k, nx)] + L * wrap_shift(k, nx); };
+  auto ux = bc.periodic1()
+                ? QuickLine(4 * nx, [&](int m) { return periodic(X.face, m - nx); },
+                            [&](int m) { return periodic(X.centre, m - nx); })
+                : QuickLine(nx + 1, [&](int k) { return X.face[k]; }, [&](int k) { return X.centre[k]; });
+  auto uy = QuickLine(
+      ny + 2, [&](int m) { return m == 0 ? (axis ? -Y.centre[0] : Y.lo()) : m == ny + 1 ? Y.hi() : Y.centre[m - 1]; },
+      [&](int m) { return Y.face[m]; });
+  auto vx = bc.periodic1()
+                ? QuickLine(4 * nx, [&](int q) { return periodic(X.centre, q - nx - 1); },
+                            [&](int q) { return periodic(X.face, q - nx); })
+                : QuickLine(
+                      nx + 2, [&](int m) { return m == 0 ? X.lo() : m == nx + 1 ? X.hi() : X.centre[m - 1]; },
+                      [&](int m) { return X.face[m]; });
+  auto vy = QuickLine(ny + 1, [&](int k) { return Y.face[k]; }, [&](int k) { return Y.centre[k]; });
+  return {std::move(ux), std::move(uy), std::move(vx), std::move(vy)};
+}
+
 // The u control volume around x-face (i, j) (i = 0 is the seam face when periodic).
 inline double u_vol(const Grid& g, const Boundary& bc, int i, int j) {
   if (bc.periodic1() && i == 0) return seam_gap(g.x()) * g.xface_area(j);
@@ -68,26 +130,22 @@ inline double u_vol(const Grid& g, const Boundary& bc, int i, int j) {
 }
 
 // u-node (i, j): 1 <= i <= nx-1, and i = 0 (the seam) when periodic in axis 1.
-Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u, const YFaceField& v, int i, int j) {
+Faces4 u_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double mu, const XFaceField& u,
+               const YFaceField& v, int i, int j) {
   const Axis &X = g.x(), &Y = g.y();
   const int nx = g.nx(), ny = g.ny();
   const bool per = bc.periodic1(), axis = bc.axis_south();
   const bool outS = bc.is(Side::south, BcKind::outflow), outN = bc.is(Side::north, BcKind::outflow);
   const double uS = bc[Side::south].tangential, uN = bc[Side::north].tangential;
-  const double L = X.hi() - X.lo();
   Faces4 r;
   const double Ax = g.xface_area(j);
   const int cw = per ? wrap_index(i - 1, nx) : i - 1;  // the cell west of the node
   const double ww = X.width(cw);
   // Along x: nodes u(k, j) at X.face[k], k = 0..nx; face k at X.centre[k].
   // Periodic: node k for any integer k is u(k mod nx) shifted by whole periods.
-  auto px = [&](int k) { return X.face[k]; };
   auto vx = [&](int k) { return u(k, j); };
-  auto ppx = [&](int m) { const int k = m - nx; return X.face[wrap_index(k, nx)] + L * wrap_shift(k, nx); };
   auto pvx = [&](int m) { return u(wrap_index(m - nx, nx), j); };
-  auto dq_x = [&](int k, double xf, double F) {
-    return per ? quick_minus_upwind(ppx, pvx, 4 * nx, k + nx, xf, F) : quick_minus_upwind(px, vx, nx + 1, k, xf, F);
-  };
+  auto dq_x = [&](int k, double F) { return per ? q.ux(pvx, k + nx, F) : q.ux(vx, k, F); };
   {
     const double uW = u(cw, j);
     const double Fw = 0.5 * (uW + u(i, j)) * Ax;
@@ -97,7 +155,7 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     w.nb = uW;
     w.fixed = !per && (i - 1 == 0);
     w.wrap = per && i == 0;
-    w.dq = dq_x(i - 1, i == 0 ? X.centre[nx - 1] - L : X.centre[i - 1], Fw);
+    w.dq = dq_x(i - 1, Fw);
     const double Fe = 0.5 * (u(i, j) + u(i + 1, j)) * Ax;  // u(nx, j) = u(0, j) when periodic
     Face& e = r.f[1];
     e.F = Fe;
@@ -105,14 +163,11 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     e.nb = u(i + 1, j);
     e.fixed = !per && (i + 1 == nx);
     e.wrap = per && (i + 1 == nx);
-    e.dq = dq_x(i, X.centre[i], Fe);
+    e.dq = dq_x(i, Fe);
   }
   // Along y: extended nodes m = 0 (south wall), 1..ny (centres), ny+1 (north wall).
   // On the symmetry axis u_z is even in r: node 0 is the mirror image of the first centre.
   // On an outflow side the boundary node equals the first centre (zero gradient).
-  auto py = [&](int m) {
-    return m == 0 ? (axis ? -Y.centre[0] : Y.lo()) : m == ny + 1 ? Y.hi() : Y.centre[m - 1];
-  };
   auto vy = [&](int m) {
     return m == 0 ? (axis || outS ? u(i, 0) : uS) : m == ny + 1 ? (outN ? u(i, ny - 1) : uN) : u(i, m - 1);
   };
@@ -125,7 +180,7 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     s.D = mu * gap * g.metric_face(j) / Y.centre_gap(j);
     s.nb = vy(j);
     s.fixed = (j == 0);
-    s.dq = quick_minus_upwind(py, vy, ny + 2, j, Y.face[j], Fs);
+    s.dq = q.uy(vy, j, Fs);
     if (j == 0 && outS) outflow_face(s);
     const double Fn = (v(cw, j + 1) * hw + v(i, j + 1) * he) * g.metric_face(j + 1);
     Face& n = r.f[3];
@@ -133,33 +188,29 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     n.D = mu * gap * g.metric_face(j + 1) / Y.centre_gap(j + 1);
     n.nb = vy(j + 2);
     n.fixed = (j + 1 == ny);
-    n.dq = quick_minus_upwind(py, vy, ny + 2, j + 1, Y.face[j + 1], Fn);
+    n.dq = q.uy(vy, j + 1, Fn);
     if (j + 1 == ny && outN) outflow_face(n);
   }
   return r;
 }
 
 // v-node (i, j), 1 <= j <= ny-1.
-Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u, const YFaceField& v, int i, int j) {
+Faces4 v_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double mu, const XFaceField& u,
+               const YFaceField& v, int i, int j) {
   const Axis &X = g.x(), &Y = g.y();
   const int nx = g.nx(), ny = g.ny();
   const bool per = bc.periodic1(), axi = g.geometry() == Geometry::axisymmetric;
   const bool outW = bc.is(Side::west, BcKind::outflow), outE = bc.is(Side::east, BcKind::outflow);
   const double vW = bc[Side::west].tangential, vE = bc[Side::east].tangential;
-  const double L = X.hi() - X.lo();
   Faces4 r;
   // Along x: extended nodes m = 0 (west wall), 1..nx (centres), nx+1 (east wall);
   // on an outflow side the boundary node equals the first centre (zero gradient).
   // Periodic: node m for any integer m is the centre of cell (m-1) mod nx, shifted by whole periods.
-  auto px = [&](int m) { return m == 0 ? X.lo() : m == nx + 1 ? X.hi() : X.centre[m - 1]; };
   auto vx = [&](int m) {
     return m == 0 ? (outW ? v(0, j) : vW) : m == nx + 1 ? (outE ? v(nx - 1, j) : vE) : v(m - 1, j);
   };
-  auto ppx = [&](int q) { const int k = q - nx - 1; return X.centre[wrap_index(k, nx)] + L * wrap_shift(k, nx); };
-  auto pvx = [&](int q) { return v(wrap_index(q - nx - 1, nx), j); };
-  auto dq_x = [&](int m, double xf, double F) {
-    return per ? quick_minus_upwind(ppx, pvx, 4 * nx, m + nx, xf, F) : quick_minus_upwind(px, vx, nx + 2, m, xf, F);
-  };
+  auto pvx = [&](int m) { return v(wrap_index(m - nx - 1, nx), j); };
+  auto dq_x = [&](int m, double F) { return per ? q.vx(pvx, m + nx, F) : q.vx(vx, m, F); };
   const double hs = 0.5 * Y.width(j - 1), hn = 0.5 * Y.width(j), gap = hs + hn;
   // The v-cell's face normal to axis 1. Axisymmetric: the exact integral of
   // r dr over the cell's radial span, as in its volume.
@@ -172,7 +223,7 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     w.nb = per && i == 0 ? v(nx - 1, j) : vx(i);
     w.fixed = !per && (i == 0);
     w.wrap = per && (i == 0);
-    w.dq = dq_x(i, X.face[i], Fw);
+    w.dq = dq_x(i, Fw);
     if (i == 0 && outW) outflow_face(w);
     const double Fe = (u(i + 1, j - 1) * hs * g.metric_centre(j - 1) + u(i + 1, j) * hn * g.metric_centre(j));
     Face& e = r.f[1];
@@ -181,11 +232,10 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     e.nb = per && i + 1 == nx ? v(0, j) : vx(i + 2);
     e.fixed = !per && (i + 1 == nx);
     e.wrap = per && (i + 1 == nx);
-    e.dq = dq_x(i + 1, X.face[i + 1], Fe);
+    e.dq = dq_x(i + 1, Fe);
     if (i + 1 == nx && outE) outflow_face(e);
   }
   // Along y: nodes v(i, k) at Y.face[k], k = 0..ny; face k at Y.centre[k].
-  auto py = [&](int k) { return Y.face[k]; };
   auto vy = [&](int k) { return v(i, k); };
   {
     const double As = X.width(i) * g.metric_centre(j - 1);
@@ -195,7 +245,7 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     s.D = mu * As / Y.width(j - 1);
     s.nb = v(i, j - 1);
     s.fixed = (j - 1 == 0);
-    s.dq = quick_minus_upwind(py, vy, ny + 1, j - 1, Y.centre[j - 1], Fs);
+    s.dq = q.vy(vy, j - 1, Fs);
     const double An = X.width(i) * g.metric_centre(j);
     const double Fn = 0.5 * (v(i, j) + v(i, j + 1)) * An;
     Face& n = r.f[3];
@@ -203,7 +253,7 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, double mu, const XFaceField& u
     n.D = mu * An / Y.width(j);
     n.nb = v(i, j + 1);
     n.fixed = (j + 1 == ny);
-    n.dq = quick_minus_upwind(py, vy, ny + 1, j, Y.centre[j], Fn);
+    n.dq = q.vy(vy, j, Fn);
   }
   // Hoop stress. The viscous term here is the Laplacian form mu lap(u)
   // (uniform mu, div u = 0: div 2 mu D = mu lap u), whose radial component in
@@ -253,112 +303,142 @@ struct System {
 };
 
 double residual_l2(const System& s, const std::vector<double>& x) {
+  const int ni = s.ni, nj = s.nj;
   double r2 = 0;
-  for (int j = 0; j < s.nj; ++j)
+  for (int j = 0; j < nj; ++j) {
+    const std::size_t k0 = std::size_t(j) * ni;
+    const double* xs = j > 0 ? &x[k0 - ni] : nullptr;
+    const double* xn = j + 1 < nj ? &x[k0 + ni] : nullptr;
     for (int i = 0; i < s.np; ++i) {
-      const std::size_t k = std::size_t(j) * s.ni + i;
+      const std::size_t k = k0 + i;
       double r = s.b[k] - s.aP[k] * x[k] + s.seam(x, k, i);
       if (i > 0) r += s.aW[k] * x[k - 1];
-      if (i + 1 < s.ni) r += s.aE[k] * x[k + 1];
-      if (j > 0) r += s.aS[k] * x[k - s.ni];
-      if (j + 1 < s.nj) r += s.aN[k] * x[k + s.ni];
+      if (i + 1 < ni) r += s.aE[k] * x[k + 1];
+      if (xs) r += s.aS[k] * xs[i];
+      if (xn) r += s.aN[k] * xn[i];
       r2 += r * r;
     }
+  }
   return std::sqrt(r2);
 }
 
-struct RowBuffers {
-  std::vector<double> lo, di, up, r, y, z, c, d;
-  explicit RowBuffers(int n) : lo(n), di(n), up(n), r(n), y(n), z(n), c(n), d(n) {}
+// The LU factors of every row and every column of a System: the line
+// matrices do not change between sweeps, so each is factored once per solve
+// and a sweep is two substitutions per line, without divisions.
+// Line -lo x[m-1] + di x[m] - up x[m+1] = r: inv[m] = 1 / (di - lo c[m-1]),
+// c[m] = up inv[m]; forward d[m] = (r + lo d[m-1]) inv[m]; back x[m] = d[m] + c[m] x[m+1].
+// Periodic rows are cyclic tridiagonal (Sherman-Morrison, Numerical Recipes'
+// cyclic): the factors are of the modified matrix, and the correction vector
+// z with its denominator is also fixed.
+struct LineFactors {
+  std::vector<double> row_c, row_inv, col_c, col_inv, z;
+  std::vector<double> z_den, beta_over_gamma;  // per row (cyclic only)
+  explicit LineFactors(const System& s)
+      : row_c(s.aP.size()), row_inv(s.aP.size()), col_c(s.aP.size()), col_inv(s.aP.size()) {
+    const int ni = s.ni, nj = s.nj, n = s.cyclic ? s.np : ni;
+    if (s.cyclic) {
+      z.assign(s.aP.size(), 0.0);
+      z_den.resize(nj);
+      beta_over_gamma.resize(nj);
+    }
+    std::vector<double> r(n);
+    for (int j = 0; j < nj; ++j) {
+      const std::size_t k0 = std::size_t(j) * ni;
+      double di0 = s.aP[k0], din = s.aP[k0 + n - 1];
+      double beta = 0, gamma = 0, alpha = 0;
+      if (s.cyclic) {
+        beta = -s.wW[k0];            // matrix entry (0, n-1)
+        alpha = -s.wE[k0 + n - 1];   // matrix entry (n-1, 0)
+        gamma = -s.aP[k0];
+        di0 -= gamma;
+        din -= alpha * beta / gamma;
+      }
+      for (int i = 0; i < n; ++i) {
+        const std::size_t k = k0 + i;
+        const double di = i == 0 ? di0 : i == n - 1 ? din : s.aP[k];
+        const double den = di - (i > 0 ? s.aW[k] * row_c[k - 1] : 0.0);
+        row_inv[k] = 1.0 / den;
+        row_c[k] = (i + 1 < n ? s.aE[k] : 0.0) * row_inv[k];
+      }
+      if (!s.cyclic) continue;
+      std::fill(r.begin(), r.end(), 0.0);
+      r[0] = gamma;
+      r[n - 1] = alpha;
+      solve_row(s, k0, n, r.data(), &z[k0]);
+      beta_over_gamma[j] = beta / gamma;
+      z_den[j] = 1.0 + z[k0] + beta_over_gamma[j] * z[k0 + n - 1];
+    }
+    for (int i = 0; i < ni; ++i)
+      for (int j = 0; j < nj; ++j) {
+        const std::size_t k = std::size_t(j) * ni + i;
+        const double den = s.aP[k] - (j > 0 ? s.aS[k] * col_c[k - ni] : 0.0);
+        col_inv[k] = 1.0 / den;
+        col_c[k] = (j + 1 < nj ? s.aN[k] : 0.0) * col_inv[k];
+      }
+  }
+  // Row starting at k0, n nodes: x = M^-1 r (x may alias r).
+  void solve_row(const System& s, std::size_t k0, int n, const double* r, double* x) const {
+    double d = r[0] * row_inv[k0];
+    x[0] = d;
+    for (int i = 1; i < n; ++i) x[i] = d = (r[i] + s.aW[k0 + i] * d) * row_inv[k0 + i];
+    for (int i = n - 2; i >= 0; --i) x[i] += row_c[k0 + i] * x[i + 1];
+  }
 };
 
-// Thomas: -lo[i] x[i-1] + di[i] x[i] - up[i] x[i+1] = r[i], i < n.
-void thomas(int n, RowBuffers& b, const std::vector<double>& r, std::vector<double>& x) {
-  for (int i = 0; i < n; ++i) {
-    const double den = b.di[i] - (i > 0 ? b.lo[i] * b.c[i - 1] : 0.0);
-    b.c[i] = (i + 1 < n ? b.up[i] : 0.0) / den;
-    b.d[i] = (r[i] + (i > 0 ? b.lo[i] * b.d[i - 1] : 0.0)) / den;
-  }
-  for (int i = n - 1; i >= 0; --i) x[i] = b.d[i] + (i + 1 < n ? b.c[i] * x[i + 1] : 0.0);
-}
-
-// One periodic row j over columns 0..np-1, the seam links implicit:
-// Sherman-Morrison on the cyclic tridiagonal matrix (Numerical Recipes'
-// cyclic), then the copy columns.
-// Gathers columns 0..n-1 of row j into the buffers: the tridiagonal row
-// system with the neighbour rows (j - 1, j + 1) from the latest x.
-void gather_row(const System& s, const std::vector<double>& x, int j, int n, RowBuffers& b) {
-  const int ni = s.ni, nj = s.nj;
-  const std::size_t k0 = std::size_t(j) * ni;
-  for (int i = 0; i < n; ++i) {
-    const std::size_t k = k0 + i;
-    double rhs = s.b[k];
-    if (j > 0) rhs += s.aS[k] * x[k - ni];
-    if (j + 1 < nj) rhs += s.aN[k] * x[k + ni];
-    b.r[i] = rhs;
-    b.lo[i] = i > 0 ? s.aW[k] : 0.0;
-    b.up[i] = i + 1 < n ? s.aE[k] : 0.0;
-    b.di[i] = s.aP[k];
-  }
-}
-
-void cyclic_row(const System& s, std::vector<double>& x, int j, RowBuffers& b) {
-  const int ni = s.ni, n = s.np;
-  const std::size_t k0 = std::size_t(j) * ni;
-  gather_row(s, x, j, n, b);
-  const double beta = -s.wW[k0], alpha = -s.wE[k0 + n - 1];  // matrix entries (0, n-1) and (n-1, 0)
-  const double gamma = -b.di[0];
-  b.di[0] -= gamma;
-  b.di[n - 1] -= alpha * beta / gamma;
-  thomas(n, b, b.r, b.y);
-  std::fill(b.r.begin(), b.r.end(), 0.0);
-  b.r[0] = gamma;
-  b.r[n - 1] = alpha;
-  thomas(n, b, b.r, b.z);
-  const double fact = (b.y[0] + beta * b.y[n - 1] / gamma) / (1.0 + b.z[0] + beta * b.z[n - 1] / gamma);
-  for (int i = 0; i < n; ++i) x[k0 + i] = b.y[i] - fact * b.z[i];
-  for (int i = n; i < ni; ++i) x[k0 + i] = x[k0 + i - n];
-}
-
-// Alternating-direction line Gauss-Seidel with the Thomas algorithm.
+// Alternating-direction line Gauss-Seidel: rows along i, then columns along j,
+// each line solved exactly with the neighbour lines from the latest iterate.
 int adi(const System& s, std::vector<double>& x, int max_sweeps, double reduction) {
-  const int ni = s.ni, nj = s.nj;
-  RowBuffers row(ni), col(nj);
+  const int ni = s.ni, nj = s.nj, n = s.cyclic ? s.np : ni;
   const double r0 = residual_l2(s, x);
   if (r0 == 0) {
     s.copy_columns(x);
     return 0;
   }
+  const LineFactors lu(s);
+  std::vector<double> r(std::max(ni, nj));
   int sweep = 0;
   for (; sweep < max_sweeps;) {
     ++sweep;
     for (int j = 0; j < nj; ++j) {  // rows along i
-      if (s.cyclic) {
-        cyclic_row(s, x, j, row);
-        continue;
-      }
-      // The row is gathered into the buffers and solved by thomas(), as the cyclic rows are.
       const std::size_t k0 = std::size_t(j) * ni;
-      gather_row(s, x, j, ni, row);
-      thomas(ni, row, row.r, row.y);
-      for (int i = 0; i < ni; ++i) x[k0 + i] = row.y[i];
+      for (int i = 0; i < n; ++i) r[i] = s.b[k0 + i];
+      if (j > 0)
+        for (int i = 0; i < n; ++i) r[i] += s.aS[k0 + i] * x[k0 + i - ni];
+      if (j + 1 < nj)
+        for (int i = 0; i < n; ++i) r[i] += s.aN[k0 + i] * x[k0 + i + ni];
+      lu.solve_row(s, k0, n, r.data(), &x[k0]);
+      if (!s.cyclic) continue;
+      const double fact = (x[k0] + lu.beta_over_gamma[j] * x[k0 + n - 1]) / lu.z_den[j];
+      for (int i = 0; i < n; ++i) x[k0 + i] -= fact * lu.z[k0 + i];
+      for (int i = n; i < ni; ++i) x[k0 + i] = x[k0 + i - n];
     }
+    // After the column pass only the east links of each column have changed
+    // since it was solved, so (non-periodic) the residual is sum (aE dx_E)^2,
+    // gathered while the east column is written: no separate residual pass.
+    double r2 = 0;
     for (int i = 0; i < ni; ++i) {  // columns along j
+      double d = 0;
       for (int j = 0; j < nj; ++j) {
         const std::size_t k = std::size_t(j) * ni + i;
         double rhs = s.b[k] + s.seam(x, k, i);
         if (i > 0) rhs += s.aW[k] * x[k - 1];
         if (i + 1 < ni) rhs += s.aE[k] * x[k + 1];
-        col.r[j] = rhs;
-        col.lo[j] = j > 0 ? s.aS[k] : 0.0;
-        col.up[j] = j + 1 < nj ? s.aN[k] : 0.0;
-        col.di[j] = s.aP[k];
+        d = (rhs + (j > 0 ? s.aS[k] * d : 0.0)) * lu.col_inv[k];
+        r[j] = d;
       }
-      thomas(nj, col, col.r, col.y);
-      for (int j = 0; j < nj; ++j) x[std::size_t(j) * ni + i] = col.y[j];
+      for (int j = nj - 1; j >= 0; --j) {
+        const std::size_t k = std::size_t(j) * ni + i;
+        const double old = x[k];
+        x[k] = j + 1 < nj ? r[j] + lu.col_c[k] * x[k + ni] : r[j];
+        if (i > 0) {
+          const double rw = s.aE[k - 1] * (x[k] - old);
+          r2 += rw * rw;
+        }
+      }
     }
     s.copy_columns(x);
-    if (residual_l2(s, x) <= reduction * r0) break;
+    const double res = s.cyclic ? residual_l2(s, x) : std::sqrt(r2);
+    if (res <= reduction * r0) break;
   }
   return sweep;
 }
@@ -405,10 +485,11 @@ MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material
   const FlowState& b = body ? *body : s;
   const int nx = g.nx(), ny = g.ny();
   const int i0 = bc.periodic1() ? 0 : 1;
+  const QuickTables q = quick_tables(g, bc);
   for (int j = 0; j < ny; ++j)
     for (int i = i0; i < nx; ++i) {
       const double rho = m.rho_u(i, j), rc = convect(m, rho);
-      const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
+      const Faces4 f = u_faces(g, bc, q, m.mu, s.u, s.v, i, j);
       const double vol = u_vol(g, bc, i, j);  // rho V u^n / dt, plus the excess's correction (0 without bodies)
       ex.ru(i, j) = rho * vol / dt * s.u(i, j) + (rho - rc) * vol / dt * (b.u(i, j) - s.u(i, j)) +
                     (1 - theta) * apply_L(f, s.u(i, j), rc);
@@ -416,7 +497,7 @@ MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const double rho = m.rho_v(i, j), rc = convect(m, rho);
-      const Faces4 f = v_faces(g, bc, m.mu, s.u, s.v, i, j);
+      const Faces4 f = v_faces(g, bc, q, m.mu, s.u, s.v, i, j);
       const double vol = g.v_volume(i, j);
       ex.rv(i, j) = rho * vol / dt * s.v(i, j) + (rho - rc) * vol / dt * (b.v(i, j) - s.v(i, j)) +
                     (1 - theta) * apply_L(f, s.v(i, j), rc);
@@ -432,6 +513,7 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
   const bool per = bc.periodic1(), axi = g.geometry() == Geometry::axisymmetric;
   const int i0 = per ? 0 : 1;
   System su(nx + 1, ny), sv(nx, ny + 1);
+  const QuickTables q = quick_tables(g, bc);
   if (per) {
     su.np = sv.np = nx;
     su.cyclic = sv.cyclic = true;
@@ -441,7 +523,7 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
     su.b[std::size_t(j) * (nx + 1) + nx] = s.u(nx, j);
     for (int i = i0; i < nx; ++i) {
       const std::size_t k = std::size_t(j) * (nx + 1) + i;
-      const Faces4 f = u_faces(g, bc, m.mu, s.u, s.v, i, j);
+      const Faces4 f = u_faces(g, bc, q, m.mu, s.u, s.v, i, j);
       const int iw = per && i == 0 ? nx - 1 : i - 1;
       fill_row(su, k, f, m.rho_u(i, j), convect(m, m.rho_u(i, j)), u_vol(g, bc, i, j), dt, ex.ru(i, j),
                (s.p(iw, j) - s.p(i, j)) * g.xface_area(j), s.fx(i, j) + (m.rho_u(i, j) - m.rho_ref) * m.gravity1, set.alpha_u,
@@ -457,7 +539,7 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const std::size_t k = std::size_t(j) * nx + i;
-      const Faces4 f = v_faces(g, bc, m.mu, s.u, s.v, i, j);
+      const Faces4 f = v_faces(g, bc, q, m.mu, s.u, s.v, i, j);
       // The pressure force: planar, the pressure difference times the
       // v-cell's face normal to axis 2. Axisymmetric, the gradient times the
       // volume: the pressure on the v-cell's sloping sides (p dA_r of the hoop
