@@ -10,13 +10,6 @@ namespace bouncekit::cfd {
 
 std::string to_string(Geometry g) { return g == Geometry::planar ? "planar" : "axisymmetric"; }
 
-double Axis::centre_gap(int i) const {
-  const int n = cells();
-  if (i <= 0) return centre[0] - face[0];
-  if (i >= n) return face[n] - centre[n - 1];
-  return centre[i] - centre[i - 1];
-}
-
 double Axis::min_width() const {
   double w = width(0);
   for (int i = 1; i < cells(); ++i) w = std::min(w, width(i));

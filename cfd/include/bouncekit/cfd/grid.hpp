@@ -30,7 +30,13 @@ struct Axis {
   double hi() const { return face.back(); }
   double width(int i) const { return face[i + 1] - face[i]; }  // cell i
   // Distance between the centres on either side of face i (half a cell at the ends).
-  double centre_gap(int i) const;
+  // Inline: the momentum assembly asks for it at every face of every iterate.
+  double centre_gap(int i) const {
+    const int n = cells();
+    if (i <= 0) return centre[0] - face[0];
+    if (i >= n) return face[n] - centre[n - 1];
+    return centre[i] - centre[i - 1];
+  }
   double min_width() const;
   double max_ratio() const;  // largest ratio of neighbouring cell widths
 
