@@ -109,6 +109,8 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # (146 s) and cfd-feng-sedimentation (118 s). Run as their own tests as well,
 # they made the suite 844 s (fresh clone, stop 11) against the 15 minutes
 # allowed on 2 cores, and the report 821 s against its 900 s timeout.
+# After the predictor's speed-up (2026-12-16) a fresh clone's suite took 732 s
+# (836 s the day before, on the same slow machine), validation.report 732 s.
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
 # Open checks (written, not passing yet; see verify/src/check.cpp) are not
