@@ -110,26 +110,24 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # they made the suite 844 s (fresh clone, stop 11) against the 15 minutes
 # allowed on 2 cores, and the report 821 s against its 900 s timeout.
 # After the predictor's speed-up (2026-12-16) a fresh clone's suite took 732 s
-# (836 s the day before, on the same slow machine), validation.report 732 s.
+# (836 s the day before, on the same slow machine), validation.report 732 s;
+# an hour later the same commit took 876 s, 24 s short of the timeout, on the
+# same machine, slower that hour. The four bouncing and DKT checks that were
+# also their own tests (cfd-dkt-uhlmann 100-144 s, cfd-singh2003 50-66 s,
+# cfd-sphere-wall-bounce 38-63 s, cfd-vs-reduced-lowre 22-41 s in those
+# two runs) ran twice in one suite; since then they run only in the report,
+# like the costliest ones above.
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
 # Open checks (written, not passing yet; see verify/src/check.cpp) are not
 # listed: cfd-dkt-glowinski (Re_max +4.9% quick, 5-6% above the paper's converged).
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
               infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
-              cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-stokes-tube cfd-sphere-wall-bounce
-              cfd-gondret-st27 cfd-gondret-st152 cfd-dkt-uhlmann cfd-singh2003 cfd-vs-reduced-lowre)
+              cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-stokes-tube
+              cfd-gondret-st27 cfd-gondret-st152)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()
-# Two bouncing-sphere runs, 3k and 12k cells: 38 s (measured).
-set_tests_properties(validation.verify.cfd-sphere-wall-bounce PROPERTIES TIMEOUT 300)
-# Two discs on 58k cells, 380 steps to just past the kiss: 92 s on a shared core (measured).
-set_tests_properties(validation.verify.cfd-dkt-uhlmann PROPERTIES TIMEOUT 400 COST 300)
-# Two discs on 29k cells, 290 steps: ~50 s on a shared core (measured).
-set_tests_properties(validation.verify.cfd-singh2003 PROPERTIES TIMEOUT 300)
-# A heavy sphere bouncing at Re 0.3 on 6k cells, 30 outer iterations per step: 19 s (measured).
-set_tests_properties(validation.verify.cfd-vs-reduced-lowre PROPERTIES TIMEOUT 300)
 # The report (the README's main job) is written and says every check passed.
 # It runs every check that is not open, on two workers (run_checks), the
 # costliest only here (above): the settling check (~265 s) is the longest.
