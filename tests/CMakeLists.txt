@@ -64,6 +64,8 @@ bouncekit_test(unit.cfd_inertia SOURCE unit/test_cfd_inertia.cpp LABELS unit LIB
 bouncekit_test(unit.verify_run_checks SOURCE unit/test_verify_run_checks.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 bouncekit_test(unit.verify_case_text SOURCE unit/test_verify_case_text.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
+bouncekit_test(unit.verify_run_once SOURCE unit/test_verify_run_once.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
+target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
 bouncekit_test(unit.verify_vortex_frames SOURCE unit/test_verify_vortex_frames.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
 bouncekit_test(unit.cfd_collision SOURCE unit/test_cfd_collision.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core TIMEOUT 300)
@@ -100,31 +102,20 @@ target_compile_definitions(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE BOUNCEKIT_EXE="
 add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 
 # --- validation: the verify checks as ctest tests ----------------------------
-# The costliest checks run only inside validation.report below, which runs
-# every check once: cfd-settling-cylinder (~265 s of one core; 400 s under
-# ctest -j2 as its own test), cfd-vortex-eames-dalziel (~110 s),
-# cfd-roughness-slope and cfd-legendre-beta (~46 s each), cfd-vortex-falling
-# (~62 s: three runs, e_dc 0, 0.5, 1), and since stop 11 the issue-3 checks
-# cfd-cylinder-re20/re40 (89 / 77 s in a fresh clone), cfd-sphere-wall-drag
-# (146 s) and cfd-feng-sedimentation (118 s). Run as their own tests as well,
-# they made the suite 844 s (fresh clone, stop 11) against the 15 minutes
-# allowed on 2 cores, and the report 821 s against its 900 s timeout.
-# After the predictor's speed-up (2026-12-16) a fresh clone's suite took 732 s
-# (836 s the day before, on the same slow machine), validation.report 732 s;
-# an hour later the same commit took 876 s, 24 s short of the timeout, on the
-# same machine, slower that hour. The four bouncing and DKT checks that were
-# also their own tests (cfd-dkt-uhlmann 100-144 s, cfd-singh2003 50-66 s,
-# cfd-sphere-wall-bounce 38-63 s, cfd-vs-reduced-lowre 22-41 s in those
-# two runs) ran twice in one suite; since then they run only in the report,
-# like the costliest ones above.
+# Every check runs once, inside validation.report below. Only the checks of a
+# few seconds are also their own tests, for a quick and local failure; the
+# others (every CFD check but the MMS and the Stokes tube, and
+# infer-roughness) ran twice when they were both, and the suite is bounded by
+# its CPU: 2 cores, 15 minutes. Measured in fresh clones: 705, 732 and 876 s
+# for the same code within 1.5 hours (2026-12-16), then over 900 s in CI,
+# where validation.report timed out. The costs per check are in
+# verify/src/check.cpp.
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
 # Open checks (written, not passing yet; see verify/src/check.cpp) are not
-# listed: cfd-dkt-glowinski (Re_max +4.9% quick, 5-6% above the paper's converged).
+# listed: cfd-dkt-glowinski (Re_max +5.0%, converged in mesh and step).
 foreach(check brenner added-mass roughness-log legendre added-mass-exact history-startup history-kernel history-roughness
-              infer-roughness ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-cavity-re100
-              cfd-cavity-re1000 cfd-mms-planar cfd-mms-axi cfd-stokes-tube
-              cfd-gondret-st27 cfd-gondret-st152)
+              ehd-rigid-limit ehd-threshold ehd-convergence ehd-energy cfd-mms-planar cfd-mms-axi cfd-stokes-tube)
   add_test(NAME validation.verify.${check} COMMAND bouncekit verify ${check})
   set_tests_properties(validation.verify.${check} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()

@@ -14,6 +14,7 @@
 #include "bouncekit/reduced/dimensional.hpp"
 #include "bouncekit/reduced/sphere_wall.hpp"
 #include "case_text.hpp"
+#include "run_once.hpp"
 
 namespace bouncekit::verify {
 
@@ -60,14 +61,23 @@ cfd::CfdCase load_variant(const ParameterSet& p, double h_min, bool full, const 
   return load_case_variant(fs::path(BOUNCEKIT_CASES_DIR) / "bounce-roughness.toml", v, dir);
 }
 
-}  // namespace
+// What a branch needs of its approach.
+struct Approach {
+  fs::path checkpoint;
+  double seconds = 0, t_branch = 0;
+};
 
-SetRuns run_bounce_set(const ParameterSet& p, bool full, const fs::path& base) {
-  SetRuns s;
-  s.set = p;
-  const auto clock = [] { return std::chrono::steady_clock::now(); };
-  // The approach, stopped before any h_min's reach; its checkpoint is the branch point.
-  const fs::path adir = base / "approach";
+// A failure names the set and the run (the solver's message says the step and time).
+void run_named(const cfd::CfdCase& c, const cfd::RunOptions& o, const std::string& what) {
+  try {
+    cfd::run_case(c, o);
+  } catch (const NumericalError& e) {
+    throw NumericalError("bounce set " + what + " (" + o.out.string() + "): " + e.what());
+  }
+}
+
+// The approach, stopped before any h_min's reach; its checkpoint is the branch point.
+Approach run_approach(const ParameterSet& p, bool full, const fs::path& adir) {
   cfd::CfdCase a = load_variant(p, p.h_min.front(), full, adir);
   a.every_checkpoint = 1'000'000'000;  // written once, at the end
   cfd::RunOptions ao;
@@ -75,56 +85,78 @@ SetRuns run_bounce_set(const ParameterSet& p, bool full, const fs::path& base) {
   ao.quiet = true;
   ao.stop_after = [](const cfd::StepView& v) { return v.particles.at(0).gap < kBranchGap; };
   fs::remove_all(ao.out);
-  // A failure names the set and the run (the solver's message says the step and time).
-  auto run = [&](const cfd::CfdCase& c, const cfd::RunOptions& o, const std::string& what) {
-    try {
-      cfd::run_case(c, o);
-    } catch (const NumericalError& e) {
-      throw NumericalError("bounce set " + p.tag + ", " + what + " (" + o.out.string() + "): " + e.what());
-    }
+  const auto t0 = std::chrono::steady_clock::now();
+  run_named(a, ao, p.tag + ", the approach");
+  Approach r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.checkpoint = ao.out / "checkpoint.bkc";
+  r.t_branch = read_csv_columns(ao.out / "timeseries.csv").at("t").back();
+  return r;
+}
+
+// One h_min (with the film below `cutoff` if > 0) from the approach's checkpoint, to 1.5 ms after the contact.
+BranchRun run_branch(const ParameterSet& p, bool full, const Approach& a, double h, double cutoff, const fs::path& dir) {
+  const cfd::CfdCase c = load_variant(p, h, full, dir, cutoff);
+  cfd::RunOptions o;
+  o.out = dir / "run";
+  o.quiet = true;
+  o.branch_from = a.checkpoint;
+  double t_contact = NAN;
+  o.stop_after = [&](const cfd::StepView& v) {
+    if (std::isnan(t_contact) && v.particles.at(0).gap <= h * (1 + 2 * c.simple.collision.catch_fraction))
+      t_contact = v.state.t;
+    return v.state.t >= t_contact + 1.5e-3;
   };
-  auto t0 = clock();
-  run(a, ao, "the approach");
-  s.approach_seconds = std::chrono::duration<double>(clock() - t0).count();
+  fs::remove_all(o.out);
+  const auto t0 = std::chrono::steady_clock::now();
+  run_named(c, o, p.tag + ", h_min " + fmt_g(h));
+  BranchRun b;
+  b.h_min = h;
+  b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  auto ts = read_csv_columns(o.out / "timeseries.csv");
+  b.t = ts.at("t");
+  b.v = ts.at("p1_u");
+  auto cs = read_csv_columns(o.out / "contacts.csv");
+  b.contacts = cs["t_start"].size();
+  if (b.contacts > 0) {
+    b.t_c = cs.at("t_start")[0];
+    b.gap_c = cs.at("gap_start")[0];
+    b.v_c = -cs.at("w_pre")[0];  // the wall is below: w = n.(0 - U), n = -z
+    b.eps_1ms = interpolate_linear(b.t, b.v, b.t_c + 1e-3) / b.v_c;
+  }
+  return b;
+}
+
+RunOnce<Approach> approaches;
+RunOnce<BranchRun> branches;
+
+}  // namespace
+
+SetRuns run_bounce_set(const ParameterSet& p, bool full, const fs::path& base) {
+  SetRuns s;
+  s.set = p;
+  // The same physics under the same output root is the same run, whichever
+  // check asks (the roughness sweep's and the Stokes sweep's St 58 and 301).
+  char key[160];
+  std::snprintf(key, sizeof key, "rho_p %.17g mu %.17g full %d root ", p.rho_p, p.mu, int(full));
+  const std::string set_key = key + base.parent_path().parent_path().string();
+  bool ran = false;
+  const Approach a = approaches.get(set_key, [&] { return run_approach(p, full, base / "approach"); }, &ran);
+  s.approach_seconds = ran ? a.seconds : 0;
+  s.approach_shared = !ran;
+  s.t_branch = a.t_branch;
   s.lub_cutoff = p.lub_cells * bounce_wall_cell(full);
-  std::vector<std::pair<double, double>> branches;  // (h_min, lubrication cutoff)
-  for (double h : p.h_min) branches.emplace_back(h, 0.0);
-  for (double h : p.lub_h_min) branches.emplace_back(h, s.lub_cutoff);
-  for (const auto& [h, cutoff] : branches) {
+  std::vector<std::pair<double, double>> todo;  // (h_min, lubrication cutoff)
+  for (double h : p.h_min) todo.emplace_back(h, 0.0);
+  for (double h : p.lub_h_min) todo.emplace_back(h, s.lub_cutoff);
+  for (const auto& [h, cutoff] : todo) {
     char tag[48];
     std::snprintf(tag, sizeof tag, cutoff > 0 ? "h_min_%.3gum_lubricated" : "h_min_%.3gum", h * 1e4);
-    const fs::path dir = base / tag;
-    const cfd::CfdCase c = load_variant(p, h, full, dir, cutoff);
-    cfd::RunOptions o;
-    o.out = dir / "run";
-    o.quiet = true;
-    o.branch_from = ao.out / "checkpoint.bkc";
-    double t_contact = NAN;
-    o.stop_after = [&](const cfd::StepView& v) {
-      if (std::isnan(t_contact) && v.particles.at(0).gap <= h * (1 + 2 * c.simple.collision.catch_fraction))
-        t_contact = v.state.t;
-      return v.state.t >= t_contact + 1.5e-3;
-    };
-    fs::remove_all(o.out);
-    t0 = clock();
-    run(c, o, "h_min " + fmt_g(h));
-    BranchRun b;
-    b.h_min = h;
-    b.seconds = std::chrono::duration<double>(clock() - t0).count();
-    auto ts = read_csv_columns(o.out / "timeseries.csv");
-    b.t = ts.at("t");
-    b.v = ts.at("p1_u");
-    auto cs = read_csv_columns(o.out / "contacts.csv");
-    b.contacts = cs["t_start"].size();
-    if (b.contacts > 0) {
-      b.t_c = cs.at("t_start")[0];
-      b.gap_c = cs.at("gap_start")[0];
-      b.v_c = -cs.at("w_pre")[0];  // the wall is below: w = n.(0 - U), n = -z
-      b.eps_1ms = interpolate_linear(b.t, b.v, b.t_c + 1e-3) / b.v_c;
-    }
+    std::snprintf(key, sizeof key, " h_min %.17g cutoff %.17g", h, cutoff);
+    BranchRun b = branches.get(set_key + key, [&] { return run_branch(p, full, a, h, cutoff, base / tag); }, &ran);
+    b.shared = !ran;
     if (s.runs.empty()) {  // the approach is the same in every branch
       for (std::size_t k = 0; k < b.t.size() && !(b.t[k] > b.t_c); ++k) s.v_max = std::max(s.v_max, -b.v[k]);
-      s.t_branch = read_csv_columns(ao.out / "timeseries.csv").at("t").back();
     }
     (cutoff > 0 ? s.lub_runs : s.runs).push_back(std::move(b));
   }
@@ -157,17 +189,17 @@ std::size_t SetRuns::missing() const {
 
 std::string SetRuns::timings() const {
   char buf[200];
-  std::snprintf(buf, sizeof buf, " %s: approach %.1f s, branches at t = %.4f s,", set.tag.c_str(), approach_seconds,
-                t_branch);
+  // A run another check of this process did (RunOnce) is not timed again here.
+  auto seconds = [&](bool shared, double s) { return shared ? std::string("shared") : fmt_g(s, 3) + " s"; };
+  std::snprintf(buf, sizeof buf, " %s: approach %s, branches at t = %.4f s,", set.tag.c_str(),
+                seconds(approach_shared, approach_seconds).c_str(), t_branch);
   std::string out = buf;
-  for (const BranchRun& b : runs) {
-    std::snprintf(buf, sizeof buf, " %.3g um %.1f s;", b.h_min * 1e4, b.seconds);
-    out += buf;
-  }
-  for (const BranchRun& b : lub_runs) {
-    std::snprintf(buf, sizeof buf, " %.3g um lubricated %.1f s;", b.h_min * 1e4, b.seconds);
-    out += buf;
-  }
+  for (const auto* rs : {&runs, &lub_runs})
+    for (const BranchRun& b : *rs) {
+      std::snprintf(buf, sizeof buf, " %.3g um%s %s;", b.h_min * 1e4, rs == &lub_runs ? " lubricated" : "",
+                    seconds(b.shared, b.seconds).c_str());
+      out += buf;
+    }
   return out;
 }
 

@@ -32,12 +32,14 @@ struct ParameterSet {
 struct BranchRun {
   double h_min = 0, t_c = NAN, gap_c = NAN, v_c = NAN, eps_1ms = NAN, seconds = 0;
   std::size_t contacts = 0;
+  bool shared = false;  // run by another check of this process (its files are under that check's runs)
   std::vector<double> t, v;
 };
 
 struct SetRuns {
   ParameterSet set;
   double v_max = 0, re = 0, st = 0, st_star = 0, approach_seconds = 0, t_branch = 0;
+  bool approach_shared = false;  // run by another check of this process
   std::vector<BranchRun> runs;
   double lub_cutoff = 0;               // cm
   std::vector<BranchRun> lub_runs;     // with sub-grid lubrication (ParameterSet::lub_h_min)
@@ -54,7 +56,9 @@ struct SetRuns {
 };
 
 // Runs the set under base/<tag>/ on the case file's grid (full) or the quick
-// one (cells and dt 2x): approach/ then h_min_<um>um/ for each h_min.
+// one (cells and dt 2x): approach/ then h_min_<um>um/ for each h_min. A run
+// another check of this process already did under the same root
+// (base/../..) with the same rho_p, mu, grid and h_min is shared, not redone.
 SetRuns run_bounce_set(const ParameterSet& p, bool full, const std::filesystem::path& base);
 
 // Each set's timings into res.summary; the items every bounce check has:

@@ -143,15 +143,15 @@ const std::vector<Check>& all_checks() {
       {"cfd-vortex-falling", "Sphere falling under gravity onto a wall, Re 865, e_dc 0, 0.5, 1: Re at the contact, the jump, the rebound, the secondary vortex ring (§5.4, Figs. 25-26)",
        check_cfd_vortex_falling},
     };
-    // Quick-mode seconds on one core, measured in the report of a fresh clone
-    // (2026-12-15, ctest -j2): the order of run_checks on several workers.
+    // Quick-mode seconds on one core, measured in a report (2026-12-16, two
+    // workers): the order of run_checks on several workers.
     const std::pair<const char*, double> cost[] = {
-        {"cfd-settling-cylinder", 265}, {"cfd-sphere-wall-drag", 92}, {"cfd-feng-sedimentation", 71},
+        {"cfd-settling-cylinder", 100}, {"cfd-sphere-wall-drag", 100}, {"cfd-feng-sedimentation", 30},
         {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
-        {"cfd-cavity-re100", 7},        {"infer-roughness", 5},       {"ehd-convergence", 3},
-        {"cfd-sphere-wall-bounce", 38}, {"cfd-bounce-roughness", 62}, {"cfd-bounce-stokes", 45}, {"cfd-gondret-st152", 15},   {"cfd-gondret-st27", 9},
-        {"cfd-dkt-uhlmann", 92},       {"cfd-singh2003", 50},   {"cfd-vs-reduced-lowre", 19}, {"cfd-roughness-slope", 46}, {"cfd-legendre-beta", 46},
-        {"cfd-dkt-glowinski", 60},     {"cfd-vortex-eames-dalziel", 136}, {"cfd-vortex-falling", 62}};
+        {"cfd-cavity-re100", 7},        {"infer-roughness", 8},       {"ehd-convergence", 4},
+        {"cfd-sphere-wall-bounce", 25}, {"cfd-bounce-roughness", 61}, {"cfd-bounce-stokes", 19}, {"cfd-gondret-st152", 10},   {"cfd-gondret-st27", 5},
+        {"cfd-dkt-uhlmann", 90},       {"cfd-singh2003", 37},   {"cfd-vs-reduced-lowre", 16}, {"cfd-roughness-slope", 40}, {"cfd-legendre-beta", 30},
+        {"cfd-dkt-glowinski", 60},     {"cfd-vortex-eames-dalziel", 60}, {"cfd-vortex-falling", 46}};
     for (Check& c : v)
       for (const auto& [name, s] : cost)
         if (c.name == name) c.cost_s = s;

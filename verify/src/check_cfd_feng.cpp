@@ -24,8 +24,8 @@
 //     disc's terminal speed: its drag is the buoyant weight within 2% (free
 //     and held are the same body; the rigid DLM rim failed this by 12%: the
 //     free disc rocked between the walls, RigiditySettings);
-//   - the held disc's drag at the speed of Re 6.28 on d/h = 20, 40 (--full:
-//     and 80) and its Richardson value, reported with the Re they imply;
+//   - the held disc's drag at the speed of Re 6.28 on d/h = 20 (--full: 40
+//     and 80 too, and the Richardson value), reported with the Re they imply;
 //   - final |x - W/2| / d <= 0.01: the particle starts 0.15 d off the
 //     centreline, so 0.01 d is under 7% of the initial offset, and it is 0.2 h
 //     on the quick grid (a settled position nearer than that is the centreline
@@ -235,8 +235,9 @@ CheckResult check_cfd_feng_sedimentation(const CheckContext& ctx) {
                        "free and held on one grid: the same body; 2% = the steady tolerance and the free fall's "
                        "residual drift (measured 0.24% at d/h 20)"});
   // The drag at the speed of Re 6.28 on refined grids: a smooth first-order
-  // sequence (blended rim), extrapolated.
-  std::vector<int> grids = quick ? std::vector<int>{20, 40} : std::vector<int>{20, 40, 80};
+  // sequence (blended rim), extrapolated. Reported, not judged, so the finer
+  // grids are --full's: d/h 40 was 57 of the quick check's 103 s (2026-12-16).
+  std::vector<int> grids = quick ? std::vector<int>{20} : std::vector<int>{20, 40, 80};
   std::vector<double> drag;
   for (int n : grids) {
     drag.push_back(run_held(fc, a.d / n, V_ref, base / ("held-re6.28-" + std::to_string(n))).drag);
@@ -250,13 +251,15 @@ CheckResult check_cfd_feng_sedimentation(const CheckContext& ctx) {
     res.items.push_back({"observed order of the held drag in h", order, NAN, NAN, Compare::report, "grid ratio 2"});
     if (!std::isfinite(order) || order <= 0) order = 1.0;
   }
-  const double extrap = drag.back() + (drag.back() - drag[drag.size() - 2]) / (std::pow(2.0, order) - 1);
-  res.items.push_back({"held drag at Re 6.28, extrapolated to h = 0 / buoyant weight", extrap / weight, NAN, NAN,
-                       Compare::report, "Richardson, order " + fmt_g(order)});
-  // At Re ~ 6 the drag is linear in U to 2% (measured 1.124 for 1.121 in U),
-  // so the terminal Re of the converged solution is about 6.28 weight / drag.
-  res.items.push_back({"terminal Re implied by the extrapolated held drag", kReRef * weight / extrap, kReRef, NAN,
-                       Compare::report, "the grid-converged answer at W = 1.5 d (drag linear in U)"});
+  if (drag.size() >= 2) {
+    const double extrap = drag.back() + (drag.back() - drag[drag.size() - 2]) / (std::pow(2.0, order) - 1);
+    res.items.push_back({"held drag at Re 6.28, extrapolated to h = 0 / buoyant weight", extrap / weight, NAN, NAN,
+                         Compare::report, "Richardson, order " + fmt_g(order)});
+    // At Re ~ 6 the drag is linear in U to 2% (measured 1.124 for 1.121 in U),
+    // so the terminal Re of the converged solution is about 6.28 weight / drag.
+    res.items.push_back({"terminal Re implied by the extrapolated held drag", kReRef * weight / extrap, kReRef, NAN,
+                         Compare::report, "the grid-converged answer at W = 1.5 d (drag linear in U)"});
+  }
   res.items.push_back({"wall time per step [s]", a.seconds_steps / double(a.steps), NAN, NAN, Compare::report,
                        a.grid + ", " + std::to_string(a.steps) + " steps"});
   res.items.push_back({"us per cell per outer iteration", a.us_per_cell_outer, NAN, NAN, Compare::report,

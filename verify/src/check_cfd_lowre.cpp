@@ -33,6 +33,7 @@
 #include "bouncekit/reduced/sphere_wall.hpp"
 #include "bouncekit/verify/check.hpp"
 #include "case_text.hpp"
+#include "run_once.hpp"
 
 namespace bouncekit::verify {
 namespace {
@@ -124,7 +125,7 @@ struct LowReVariant {
   double h_min = NAN, rho_p = NAN, t_end = NAN;
 };
 
-LowReRun run_lowre(const LowReVariant& w, const fs::path& dir) {
+LowReRun run_lowre_variant(const LowReVariant& w, const fs::path& dir) {
   const int per_a = w.per_a, max_outer = w.max_outer;
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "vs-reduced-lowre.toml";
   char buf[96];
@@ -187,6 +188,21 @@ LowReRun run_lowre(const LowReVariant& w, const fs::path& dir) {
   r.Re = rho_f * m.V_inf * V_t * 2 * a / mu;
 
   r.model = model_bounce(r, r.h_min);
+  return r;
+}
+
+// The sweeps of cfd-roughness-slope (h_min) and cfd-legendre-beta (rho_p)
+// both hold the case file's run (h_min 0.25 a, rho_p 180): one process runs
+// it once (RunOnce), under the root dir/../.. of the report or the temp dir.
+// A shared run's seconds are 0: its time is the other check's.
+LowReRun run_lowre(const LowReVariant& w, const fs::path& dir) {
+  static RunOnce<LowReRun> runs;
+  char key[200];
+  std::snprintf(key, sizeof key, "a/h %d outer %d h_min %.17g rho_p %.17g t_end %.17g root ", w.per_a, w.max_outer,
+                std::isnan(w.h_min) ? 0.25 : w.h_min, std::isnan(w.rho_p) ? 180.0 : w.rho_p, w.t_end);
+  bool ran = false;
+  LowReRun r = runs.get(key + dir.parent_path().parent_path().string(), [&] { return run_lowre_variant(w, dir); }, &ran);
+  if (!ran) r.seconds = 0;
   return r;
 }
 

@@ -24,10 +24,17 @@
 // and 16.5 that do not shrink as first order requires (that would be 18.2 and
 // 6.1), so no order can be fitted, the extrapolation (533) is not valid, and
 // Re_max may still be rising at d/h 24 (GCI practice: report the finest grid
-// and its last change). The time
+// and its last change). With --full the time
 // step scales with h (the case file's dt at d/h = 8: a fixed CFL number);
+// the quick mode keeps the case file's dt on both grids (CFL 0.83 at d/h 16,
+// U 13 cm/s): measured at d/h 16, dt 0.001 against 0.0005 moves Re_max by
+// +0.13% (479.1 against 478.5), and it halves the check's costliest run;
 // the end time is the case file's. A run stops early when the gap to the
 // bottom wall falls below d (no collisions yet).
+// The case files take 10 outer iterations per step, every step (the
+// residual stalls near 1e-4 with the blended rim; the case files say what 10
+// instead of 20 changes: Re_max +0.01% at d/h 16). The --full values above
+// were measured with 20.
 // Also measured: max |sum F dV| / (buoyant weight) over the steps (eq 3.8:
 // ~0 for a free particle), the lateral drift max |x - 1| (0 by symmetry),
 // the continuity residual (round-off) and the steps whose SIMPLE/rigidity
@@ -53,7 +60,7 @@ struct SettlingRun {
   std::vector<double> t, v, y, re;
 };
 
-SettlingRun run_settling(const std::string& file, int per_d) {
+SettlingRun run_settling(const std::string& file, int per_d, bool scale_dt) {
   using namespace cfd;
   const auto t0 = std::chrono::steady_clock::now();
   CfdCase c = load_case(std::filesystem::path(BOUNCEKIT_CASES_DIR) / file);
@@ -71,7 +78,7 @@ SettlingRun run_settling(const std::string& file, int per_d) {
   solver.particles().impose_rigid_velocity(g, s);
   SettlingRun r;
   r.per_d = per_d;
-  r.dt = (c.dt ? *c.dt : 1e-3) * 8.0 / per_d;  // the case file's dt is for d/h = 8
+  r.dt = (c.dt ? *c.dt : 1e-3) * (scale_dt ? 8.0 / per_d : 1.0);  // the case file's dt is for d/h = 8
   const ParticleState& p0 = solver.particles().particles()[0];
   const double x0 = p0.c1;
   r.rho_ratio = c.density / p0.spec.density;
@@ -131,13 +138,14 @@ CheckResult check_cfd_settling_cylinder(const CheckContext& ctx) {
        ctx.full ? std::vector<int>{8, 16, 24} : std::vector<int>{8, 16}}};
   CheckResult res;
   std::string summary = "Settling disc d = 0.25 in a closed 2 x 6 channel (Glowinski et al. 2001), DLM free motion, "
-                        "uniform MAC grids, dt scaled with h; Re = rho_p d |v|max / mu.";
+                        "uniform MAC grids, dt " + std::string(ctx.full ? "scaled with h" : "the case file's on every grid") +
+                        "; Re = rho_p d |v|max / mu.";
   std::string dat = "# bouncekit verify cfd-settling-cylinder: t, v, y, Re per run (blocks: the Re 17 case, then the "
                     "Re 500 case coarse to fine)\n";
   char buf[700];
   for (const auto& cs : cases) {
     std::vector<SettlingRun> runs;
-    for (int n : cs.per_d) runs.push_back(run_settling(cs.file, n));
+    for (int n : cs.per_d) runs.push_back(run_settling(cs.file, n, ctx.full));
     const std::string tag = "Re " + std::to_string(int(cs.re)) + ": ";
     for (const SettlingRun& r : runs) {
       std::snprintf(buf, sizeof buf,
