@@ -108,8 +108,10 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # infer-roughness) ran twice when they were both, and the suite is bounded by
 # its CPU: 2 cores, 15 minutes. Measured in fresh clones: 705, 732 and 876 s
 # for the same code within 1.5 hours (2026-12-16), then over 900 s in CI,
-# where validation.report timed out. The costs per check are in
-# verify/src/check.cpp.
+# where validation.report timed out. After the report's CPU was cut (ten
+# outer iterations where measured harmless, shared runs, reported-only grids
+# to --full), a fresh clone's suite took 469 s (54 tests). The costs per check
+# are in verify/src/check.cpp.
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
 # Open checks (written, not passing yet; see verify/src/check.cpp) are not
@@ -121,7 +123,7 @@ foreach(check brenner added-mass roughness-log legendre added-mass-exact history
 endforeach()
 # The report (the README's main job) is written and says every check passed.
 # It runs every check that is not open, on two workers (run_checks), the
-# costliest only here (above): the settling check (~265 s) is the longest.
+# costliest only here (above).
 add_test(NAME validation.report COMMAND bouncekit report --out ${CMAKE_BINARY_DIR}/test-report)
 set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 900
                      PASS_REGULAR_EXPRESSION "every check passed")
