@@ -21,11 +21,13 @@
 //     after the stop (Fig. 24 c-g);
 //   - the wake's circulation at -tau' and 0 on two grids (the mesh dependence).
 // Measured values and the reasons of the tolerances: at each item below.
-// Measured (quick, d/h 16 on 15k cells, 981 steps: 105 s; d/h 12 to the stop:
-// 30 s): the stop at the gap h_min to 8e-12; shell circulation ratio 0.065
+// Measured (quick, 10 outer iterations per step, 2026-12-16: d/h 16 on 15k
+// cells, 981 steps: 41 s; d/h 12 to the stop: 11 s; with 20 they were 80 and
+// 22 s, and every item within 0.22% of today's): the stop at the gap h_min to 8e-12; shell circulation ratio 0.065
 // (-tau') -> 0.40 (tau'); the primary core at r/d 0.72 .. 1.34 (tau'..5 tau'),
 // z/d 0.72 -> 0.22 (tau' -> 3 tau'); wake circulation grid change -1.5%.
-// --full (d/h 32; 24 and 16 to the stop; 954 s, measured 2026-12-16): every
+// --full (d/h 32; 24 and 16 to the stop; 445 s with 10 outer iterations per
+// step, 954 s with 20, the same values to the digits below; 2026-12-16): every
 // item passes (shell ratio 0.42 at tau', 4.3x its value at -tau'; core r
 // 0.56 d outward, z -0.31 d). The wake circulation changes by -2.0% (-tau')
 // and -2.0% (0) from d/h 24 to 32, the checked pair (the two finest grids),
