@@ -69,6 +69,8 @@ target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURC
 bouncekit_test(unit.verify_vortex_frames SOURCE unit/test_verify_vortex_frames.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
 bouncekit_test(unit.cfd_collision SOURCE unit/test_cfd_collision.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core TIMEOUT 300)
+bouncekit_test(unit.cfd_line_solver SOURCE unit/test_cfd_line_solver.cpp LABELS unit LIBS bouncekit_core)
+target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/cfd/src)
 bouncekit_test(unit.cfd_poiseuille SOURCE unit/test_cfd_poiseuille.cpp LABELS unit LIBS bouncekit_verify bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_viscous_pressure SOURCE unit/test_cfd_viscous_pressure.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_inflow_outflow SOURCE unit/test_cfd_inflow_outflow.cpp LABELS unit LIBS bouncekit_verify bouncekit_cfd bouncekit_core)
