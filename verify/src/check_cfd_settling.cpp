@@ -31,8 +31,8 @@
 // +0.13% (479.1 against 478.5), and it halves the check's costliest run;
 // the end time is the case file's. A run stops early when the gap to the
 // bottom wall falls below d (no collisions yet).
-// The case files take 10 outer iterations per step, every step (the
-// residual stalls near 1e-4 with the blended rim; the case files say what 10
+// The case files take 10 outer iterations per step, every step (with the
+// blended rim the residual converges by ~3% per iteration; the case files say what 10
 // instead of 20 changes: Re_max +0.01% at d/h 16). --full with 10
 // (2026-12-16, 646 s against 1352 s with 20): Re_max 17.58 (Re 17, d/h 16);
 // 457.5, 478.5 and 495.2 at d/h 8, 16, 24 (with 20: 458.8, 478.4, 495.5).
