@@ -124,6 +124,13 @@ struct RigiditySettings {
   // 2.065 at s = 10 (rigid 2.080, Dennis & Chang 2.05); held disc in the
   // W = 1.5 d channel at d/h 20, 40, 80: 56.6, 59.9, 61.1 (s = 10), smooth
   // first order, where the rigid rim gives 60.0, 65.0, 63.8.
+  // Its cost: a partly covered face whose velocity its neighbours hold moves
+  // towards its Brinkman force by only C / (C + kappa) per outer iteration.
+  // Measured (settling disc, first step, d/h 8, iterations 20 -> 60): the
+  // residual falls by 9%, 3% and 0.7% per iteration at s = 1, 10, 100, and by
+  // 15% with the rigid rim, so with the blended rim a step ends at max_outer.
+  // Taking kappa into the predictor's a_P (an implicit Brinkman term) would
+  // remove the slow mode; not done yet.
   double rim_resistance = 10.0;
   // The excess inertia (rho_P - rho_f) phi of eq 2.14's rho Du/Dt.
   // rigid (default): it moves with the body: rho_f Du/Dt + (rho - rho_f)
