@@ -112,8 +112,9 @@ add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
 # for the same code within 1.5 hours (2026-12-16), then over 900 s in CI,
 # where validation.report timed out. After the report's CPU was cut (ten
 # outer iterations where measured harmless, shared runs, reported-only grids
-# to --full), a fresh clone's suite took 469 s (54 tests). The costs per check
-# are in verify/src/check.cpp.
+# to --full), a fresh clone's suite took 416 s (55 tests), and 543 s in an
+# hour when the machine ran 1.5-1.9x slower. The costs per check are in
+# verify/src/check.cpp.
 # `bouncekit verify NAME` exits 1 when any measurement misses its tolerance
 # (the tolerances and their reasons live with each check in verify/src/).
 # Open checks (written, not passing yet; see verify/src/check.cpp) are not
