@@ -62,6 +62,36 @@ BOOST_AUTO_TEST_CASE(csv_columns_by_name_text_as_nan_and_bad_rows_named) {
   std::filesystem::remove_all(dir);
 }
 
+// The first contact the bounce checks read back: the first row of
+// contacts.csv (the run's own format), the approach speed -w_pre, and NaN
+// with a count of 0 when the run had none. Exact: the values are copied.
+BOOST_AUTO_TEST_CASE(first_contact_is_the_first_row_and_nan_without_one) {
+  const auto dir = std::filesystem::temp_directory_path() / "bouncekit-test-first-contact";
+  std::filesystem::create_directories(dir);
+  const std::string header = "# contacts\nparticle,other,t_start,t_end,gap_start,w_pre,w_jump,w_post,w_end,N_max,"
+                             "impulse,n1,n2,active\n";
+  {
+    std::ofstream f(dir / "contacts.csv");
+    f << header << "1,wall,0.0354,0.0356,3.0e-5,-21.5,20.855,19.0,18.0,5.0,0.01,-1,0,0\n"
+      << "1,wall,0.09,0.0901,3.0e-5,-3.0,2.91,2.0,1.0,1.0,0.001,-1,0,0\n";
+  }
+  const FirstContact c = read_first_contact(dir);
+  BOOST_TEST(c.count == 2u);
+  BOOST_TEST(c.t_start == 0.0354);
+  BOOST_TEST(c.gap == 3.0e-5);
+  BOOST_TEST(c.approach_speed() == 21.5);
+  BOOST_TEST(c.w_jump == 20.855);
+  {
+    std::ofstream f(dir / "contacts.csv");
+    f << header;
+  }
+  const FirstContact none = read_first_contact(dir);
+  BOOST_TEST(none.count == 0u);
+  BOOST_TEST(std::isnan(none.t_start));
+  BOOST_TEST(std::isnan(none.approach_speed()));
+  std::filesystem::remove_all(dir);
+}
+
 // The grid/step scaling the CFD checks refine their case files with: both
 // refined axes' "fine" and the step, each once, in the file's own spelling.
 BOOST_AUTO_TEST_CASE(scale_grid_and_step_refines_both_axes_and_the_step) {

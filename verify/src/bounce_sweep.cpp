@@ -116,14 +116,12 @@ BranchRun run_branch(const ParameterSet& p, bool full, const Approach& a, double
   auto ts = read_csv_columns(o.out / "timeseries.csv");
   b.t = ts.at("t");
   b.v = ts.at("p1_u");
-  auto cs = read_csv_columns(o.out / "contacts.csv");
-  b.contacts = cs["t_start"].size();
-  if (b.contacts > 0) {
-    b.t_c = cs.at("t_start")[0];
-    b.gap_c = cs.at("gap_start")[0];
-    b.v_c = -cs.at("w_pre")[0];  // the wall is below: w = n.(0 - U), n = -z
-    b.eps_1ms = interpolate_linear(b.t, b.v, b.t_c + 1e-3) / b.v_c;
-  }
+  const FirstContact fc = read_first_contact(o.out);
+  b.contacts = fc.count;
+  b.t_c = fc.t_start;
+  b.gap_c = fc.gap;
+  b.v_c = fc.approach_speed();
+  if (b.contacts > 0) b.eps_1ms = interpolate_linear(b.t, b.v, b.t_c + 1e-3) / b.v_c;
   return b;
 }
 

@@ -29,6 +29,19 @@ void replace_once(std::string& text, const std::string& from, const std::string&
   text.replace(k, from.size(), to);
 }
 
+FirstContact read_first_contact(const std::filesystem::path& run_dir) {
+  auto cs = read_csv_columns(run_dir / "contacts.csv");
+  FirstContact c;
+  c.count = cs["t_start"].size();
+  if (c.count > 0) {
+    c.t_start = cs.at("t_start")[0];
+    c.gap = cs.at("gap_start")[0];
+    c.w_pre = cs.at("w_pre")[0];
+    c.w_jump = cs.at("w_jump")[0];
+  }
+  return c;
+}
+
 std::map<std::string, std::vector<double>> read_csv_columns(const std::filesystem::path& csv) {
   std::istringstream in(read_text_file(csv));
   std::vector<std::string> names;

@@ -2,6 +2,7 @@
 // Helpers of the checks that run a case file with a few lines changed (a
 // quicker grid, another parameter) and read its CSV outputs back.
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -37,6 +38,17 @@ cfd::CfdCase load_case_variant(const std::filesystem::path& file, const CaseVari
                                const std::filesystem::path& dir);
 double run_loaded_case(const cfd::CfdCase& c, const std::filesystem::path& dir,
                        std::function<void(const cfd::StepView&)> on_step = {});
+
+// The first wall contact of a run, from dir/contacts.csv: the number of
+// contacts and the first one's start time, gap and normal velocities (NaN
+// when there is none). A wall below the sphere has n = -z, so its approach
+// speed is -w_pre (w = n.(0 - U)).
+struct FirstContact {
+  std::size_t count = 0;
+  double t_start = NAN, gap = NAN, w_pre = NAN, w_jump = NAN;
+  double approach_speed() const { return -w_pre; }
+};
+FirstContact read_first_contact(const std::filesystem::path& run_dir);
 
 // The replacements that scale a case file's grid and step by `factor` (< 1:
 // finer): its two refined axes' "fine = fine0," (the first two occurrences)

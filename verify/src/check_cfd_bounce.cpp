@@ -84,13 +84,13 @@ BounceRun run_bounce(const std::string& name, double fine0, const std::string& d
   r.h = ts.at("p1_gap");
   r.v = ts.at("p1_u");
   r.min_gap = *std::min_element(r.h.begin(), r.h.end());
-  auto cs = read_csv_columns(opt.out / "contacts.csv");
-  r.contacts = cs["t_start"].size();
+  const FirstContact fc = read_first_contact(opt.out);
+  r.contacts = fc.count;
   if (r.contacts > 0) {
-    r.t_c = cs.at("t_start")[0];
-    r.gap_c = cs.at("gap_start")[0];
-    r.v_c = -cs.at("w_pre")[0];  // the wall is below: w = n.(0 - U), n = -z
-    r.w_jump = cs.at("w_jump")[0];
+    r.t_c = fc.t_start;
+    r.gap_c = fc.gap;
+    r.v_c = fc.approach_speed();
+    r.w_jump = fc.w_jump;
     r.eps_1ms = interpolate_linear(r.t, r.v, r.t_c + 1e-3) / r.v_c;
   }
   for (std::size_t k = 0; k < r.t.size() && !(r.t[k] > r.t_c); ++k) r.v_max = std::max(r.v_max, -r.v[k]);
