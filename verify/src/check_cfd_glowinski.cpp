@@ -41,6 +41,8 @@
 // The paper's rigid rim diverges in the kiss at t = 0.19 s with 8 and 20,
 // and the blended rim with rim_resistance 1 (faster outer convergence) at the
 // contact (t = 0.173 s with 20; with 8 a disc is blown out of the domain).
+// The blended rim's Brinkman term implicit in the predictor (tried, not kept:
+// particles.hpp) makes the kiss worse: 28.2 / 26.7 cm/s, N 4.0 / 3.0 at 8 / 20.
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -129,13 +129,25 @@ struct RigiditySettings {
   // Measured (settling disc, first step, d/h 8, iterations 20 -> 60): the
   // residual falls by 9%, 3% and 0.7% per iteration at s = 1, 10, 100, and by
   // 15% with the rigid rim, so with the blended rim a step ends at max_outer.
-  // Taking kappa into the predictor's a_P (an implicit Brinkman term) would
-  // remove the slow mode; not done yet. It matters in a sustained contact:
-  // in the DKT kiss N moves by +7% and +5% from 8 to 20 to 40 iterations per
-  // step (dkt-glowinski.toml). At the present fixed point a rim face carries
-  // F = kappa rho (u_P - u) - (kappa + C) rho G, G the rigid part taken out of
-  // the increments (update_rigidity_force), so an implicit form moves the
-  // rim's share of that offset and every particle case needs re-measuring.
+  // The rate is set by s and the rigidity relaxation, not by SIMPLE: at s = 10
+  // the rigidity residual after 20 / 60 iterations is 1.40e-3 / 4.18e-4, and
+  // 6.7e-4 / 1.55e-4 with relaxation 1 (which limit-cycles in a Stokes tube);
+  // alpha_p 0.5 or 1, SIMPLEC and 20 ADI sweeps change the 60th by < 0.5%,
+  // alpha_u 0.95 by +21% (measured 2026-12-17). It matters in a sustained contact: in the DKT
+  // kiss N moves by +7% and +5% from 8 to 20 to 40 iterations per step
+  // (dkt-glowinski.toml).
+  // Tried and rejected (2026-12-17, branch experiment/implicit-rim): the
+  // Brinkman force implicit in the predictor, r a_P (u_P - u*) / dV with
+  // r = s phi / (1 - phi), its net moved to the interior faces for eq 3.8.
+  // It is worse, presumably because the p' step corrects every face with one
+  // mobility and so fights the stiff rim: on the settling disc the residual after 20 / 60 iterations is
+  // 1.58e-3 / 8.3e-4 and the mass residual at 60 is 7.5e-4 (blended 2.2e-4);
+  // in the DKT kiss at t = 0.25 s the pair falls at 28.2 / 26.7 cm/s with
+  // N = 4.0 / 3.0 buoyant weights at 8 / 20 iterations (blended 18.9 cm/s,
+  // N 1.45), with Re_max before the contact 495.0 (blended 493.1). A cure
+  // would give the rim faces their own mobility in the p' equation (SIMPLE's
+  // d = dV / a_P with the Brinkman term), a matrix that changes whenever the
+  // body moves instead of one factored per run.
   double rim_resistance = 10.0;
   // The excess inertia (rho_P - rho_f) phi of eq 2.14's rho Du/Dt.
   // rigid (default): it moves with the body: rho_f Du/Dt + (rho - rho_f)
