@@ -42,7 +42,8 @@
 // and the blended rim with rim_resistance 1 (faster outer convergence) at the
 // contact (t = 0.173 s with 20; with 8 a disc is blown out of the domain).
 // The blended rim's Brinkman term implicit in the predictor (tried, not kept:
-// particles.hpp) makes the kiss worse: 28.2 / 26.7 cm/s, N 4.0 / 3.0 at 8 / 20.
+// particles.hpp) gives a faster kiss that slows with more iterations: 28.2 / 26.7 /
+// 25.8 cm/s, N 4.0 / 3.0 / 2.8 at 8 / 20 / 40.
 #include <algorithm>
 #include <cmath>
 #include <string>
