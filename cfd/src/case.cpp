@@ -145,7 +145,7 @@ CfdCase load_case(const std::filesystem::path& file) {
     ss.tol_velocity = s->real("tol_velocity", 1e-300, 1.0, ss.tol_velocity);
     ss.simplec = s->boolean("simplec", ss.simplec);
     ss.viscous_pressure = s->boolean("viscous_pressure", ss.viscous_pressure);
-    ss.momentum.theta = s->real("theta", 0.5, 1.0, ss.momentum.theta);  // 1: backward Euler (steady runs)  // SIMPLEC velocity correction (diffusion-dominated runs)
+    ss.momentum.theta = s->real("theta", 0.5, 1.0, ss.momentum.theta);  // 1: backward Euler (steady runs)
     c.u_ref = s->real("u_ref", 1e-300, 1e30, u_bc > 0 ? u_bc : 1.0);
     s->reject_unknown_keys();
   } else {

@@ -45,6 +45,8 @@ SteadyReport march_to_steady(SimpleSolver& solver, FlowState& s, const SteadySet
     r.seconds_momentum += sr.seconds_momentum;
     r.seconds_pressure += sr.seconds_pressure;
     r.continuity = sr.continuity;
+    r.last_mass_residual = sr.mass_residual;
+    r.last_velocity_change = sr.velocity_change;
     r.max_continuity = std::max(r.max_continuity, sr.continuity);
     r.rate = sr.max_du / dt;
     r.t = s.t;

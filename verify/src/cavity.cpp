@@ -10,7 +10,7 @@
 
 namespace bouncekit::verify {
 
-CavityResult run_cavity(int n, double re, const std::filesystem::path& data_dir, double cfl, double steady_tol) {
+CavityResult run_cavity(int n, double re, const std::filesystem::path& data_dir, const CavityMarch& march) {
   if (n < 4) throw InputError("cavity: need n >= 4");
   if (re != 100 && re != 400 && re != 1000) throw InputError("cavity: Ghia's tables have Re 100, 400, 1000 only");
   const std::string col = std::to_string(int(re));
@@ -21,11 +21,13 @@ CavityResult run_cavity(int n, double re, const std::filesystem::path& data_dir,
   Grid g(make_axis(0.0, {{1.0, n, 1.0}}), make_axis(0.0, {{1.0, n, 1.0}}), Geometry::planar);
   const Boundary bc = Boundary::cavity(1.0);
   SimpleSettings ss;  // defaults: alpha_u = alpha_p = 0.8, tolerances 1e-6
+  ss.momentum.theta = march.theta;
+  ss.max_outer = march.max_outer;
   SimpleSolver solver(g, bc, Material(g, 1.0, 1.0 / re), ss, 1.0);
   FlowState s(g);
   SteadySettings st;
-  st.cfl = cfl;
-  st.tol = steady_tol;
+  st.cfl = march.cfl;
+  st.tol = march.steady_tol;
   st.dt_max = 1.0;
   st.max_time = 500.0;
   CavityResult r;

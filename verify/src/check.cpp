@@ -148,7 +148,7 @@ const std::vector<Check>& all_checks() {
     // workers): the order of run_checks on several workers.
     const std::pair<const char*, double> cost[] = {
         {"cfd-settling-cylinder", 100}, {"cfd-sphere-wall-drag", 100}, {"cfd-feng-sedimentation", 30},
-        {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 17},
+        {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 4},
         {"cfd-cavity-re100", 7},        {"infer-roughness", 8},       {"ehd-convergence", 4},
         {"cfd-sphere-wall-bounce", 25}, {"cfd-bounce-roughness", 61}, {"cfd-bounce-stokes", 19}, {"cfd-gondret-st152", 10},   {"cfd-gondret-st27", 5},
         {"cfd-dkt-uhlmann", 90},       {"cfd-singh2003", 37},   {"cfd-vs-reduced-lowre", 16}, {"cfd-roughness-slope", 40}, {"cfd-legendre-beta", 30},

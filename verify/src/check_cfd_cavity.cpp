@@ -1,7 +1,8 @@
 // Checks `cfd-cavity-re100` and `cfd-cavity-re1000`: the lid-driven cavity
 // of Ghia, Ghia & Shin (1982) with the cfd/ core (MAC finite volume, CN,
-// deferred-correction QUICK, SIMPLE), time-marched to steady state on a
-// uniform grid: 64^2 in the default quick mode, 128^2 (the grid)
+// deferred-correction QUICK, SIMPLE), marched to steady state on a
+// uniform grid (Re 100 time-accurately, Re 1000 in backward-Euler
+// pseudo-time: cavity.hpp): 64^2 in the default quick mode, 128^2 (the grid)
 // with --full. u is sampled on the vertical centreline and v on the
 // horizontal one at Ghia's points (bilinear, walls included).
 //
@@ -23,14 +24,19 @@ namespace {
 
 CheckResult cavity_check(const CheckContext& ctx, double re, double tol) {
   const int n = ctx.full ? 128 : 64;
-  const CavityResult r = run_cavity(n, re, ctx.data_dir);
+  // Re 1000 marches in backward-Euler pseudo-time (cavity.hpp: the same
+  // steady state, 4x fewer outer iterations); Re 100 time-accurately.
+  const CavityMarch march = re > 500 ? pseudo_time_march() : CavityMarch{};
+  const CavityResult r = run_cavity(n, re, ctx.data_dir, march);
   CheckResult res;
-  char buf[400];
+  char buf[500];
   std::snprintf(buf, sizeof buf,
-                "Lid-driven cavity Re %g, uniform %d^2 MAC grid, CN + deferred-correction QUICK, SIMPLE; steady at "
+                "Lid-driven cavity Re %g, uniform %d^2 MAC grid, deferred-correction QUICK, SIMPLE; marched by %s at "
+                "CFL %g with at most %d outer iterations per step; steady at "
                 "t = %.4g after %ld steps (%ld outer iterations), %.3g s wall (momentum %.3g s, p' %.3g s, "
                 "factor %.3g s): %.3g us per cell per outer iteration.",
-                re, n, r.steady.t, r.steady.steps, r.steady.outer_total, r.steady.seconds, r.steady.seconds_momentum,
+                re, n, march.theta == 1 ? "backward Euler" : "Crank-Nicolson", march.cfl, march.max_outer, r.steady.t,
+                r.steady.steps, r.steady.outer_total, r.steady.seconds, r.steady.seconds_momentum,
                 r.steady.seconds_pressure, r.steady.seconds_factor,
                 1e6 * r.steady.seconds / double(r.steady.outer_total) / double(r.cells));
   res.summary = buf;
@@ -40,10 +46,19 @@ CheckResult cavity_check(const CheckContext& ctx, double re, double tol) {
   res.items.push_back({"max |v - v_Ghia| on y = 0.5", r.dev_v, 0.0, tol, Compare::abs, why});
   res.items.push_back({"continuity residual after the last step", r.steady.continuity, 1e-12, 0.0, Compare::below,
                        "direct p' solve: round-off (max |net outflow| / (U face area))"});
+  // The steady state solves the steady equations only if SIMPLE has
+  // converged there: the last outer iteration changed u by less than SIMPLE's
+  // own tolerance (SimpleSettings::tol_velocity 1e-6), whatever the march.
+  res.items.push_back({"last outer iteration's velocity change / U", r.steady.last_velocity_change, 1e-6, 0.0,
+                       Compare::below, "the steady equations are solved: SIMPLE's tolerance"});
+  res.items.push_back({"last outer iteration's mass residual", r.steady.last_mass_residual, NAN, NAN, Compare::report,
+                       "before its p' correction"});
   res.items.push_back({"largest end-of-step continuity residual", r.steady.max_continuity, NAN, NAN, Compare::report,
                        "over all steps"});
   res.items.push_back({"steps with SIMPLE not converged to 1e-6", double(r.steady.unconverged_steps), NAN, NAN,
-                       Compare::report, "of " + std::to_string(r.steady.steps)});
+                       Compare::report,
+                       "of " + std::to_string(r.steady.steps) +
+                           (march.max_outer < 10 ? " (pseudo-time: a step need not converge, the steady state does)" : "")});
   if (!ctx.report_dir.empty()) {
     std::string dat = "# bouncekit cfd cavity: u(0.5, y) and v(x, 0.5) against Ghia et al. 1982\n"
                       "# block 0: y, u, u_Ghia; block 1: x, v, v_Ghia\n";

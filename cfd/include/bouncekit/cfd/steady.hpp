@@ -28,6 +28,8 @@ struct SteadyReport {
   double max_continuity = 0;  // largest end-of-step continuity residual over the run
   double seconds = 0, seconds_momentum = 0, seconds_pressure = 0, seconds_factor = 0;
   long unconverged_steps = 0; // steps that hit max_outer
+  double last_mass_residual = 0;  // of the last step's last outer iteration (before its correction)
+  double last_velocity_change = 0;  // of that iteration, / U_ref: the steady equations' residual
   bool settled = false;       // ended by the caller's `settled` test, not by the rate
 };
 

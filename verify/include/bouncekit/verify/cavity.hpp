@@ -19,8 +19,26 @@ struct CavityResult {
   long cells = 0;
 };
 
+// How the steady state is reached. The default is the time-accurate march
+// (Crank-Nicolson at CFL 1, SIMPLE converged in every step). The steady state
+// does not depend on these: at u^{n+1} = u^n the time term and theta drop out.
+struct CavityMarch {
+  double theta = 0.5;  // MomentumSettings::theta (1: backward Euler)
+  double cfl = 1.0;
+  int max_outer = 50;  // SIMPLE outer iterations per step (SimpleSettings)
+  double steady_tol = 1e-5;  // max |du| / dt at the steady state
+};
+// Backward-Euler pseudo-time at CFL 4 with 3 outer iterations per step, for
+// Re 1000. Measured on 128^2 (2026-12-17, two runs at a time on 2 cores):
+// 6431 outer iterations, 38 s, against 28 000 and 142 s for the default
+// march; the centreline deviations from Ghia 0.00383 / 0.01142 against
+// 0.00390 / 0.01148 (u / v). CFL 3 / 5: 7992 / 5468 iterations; CFL 7 and 10
+// never settle on 128^2 (the march oscillates), 10 does on 64^2: the margin
+// shrinks with the grid, so a finer grid needs a smaller CFL. Not for Re 100:
+// there the march oscillates already at CFL 3 (64^2).
+inline CavityMarch pseudo_time_march() { return {1.0, 4.0, 3, 1e-5}; }
+
 // re must be 100, 400 or 1000 (the columns of Ghia's tables).
-CavityResult run_cavity(int n, double re, const std::filesystem::path& data_dir, double cfl = 1.0,
-                        double steady_tol = 1e-5);
+CavityResult run_cavity(int n, double re, const std::filesystem::path& data_dir, const CavityMarch& march = {});
 
 }  // namespace bouncekit::verify
