@@ -90,6 +90,7 @@ void unpack(const double* a, ParticleState& p) {
 struct Totals {
   long outer = 0, unconverged = 0;
   double max_continuity = 0, continuity = 0, rate = 0, last_dt = 0;
+  double outer_change = 0;  // the last outer iteration's velocity change / U_ref
   double s_momentum = 0, s_pressure = 0, s_rigidity = 0, s_io = 0, s_step = 0;
   bool converged = false;
   // Over every step so far: the smallest gap and the largest particle speed
@@ -395,6 +396,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     j["t"] = s.t;
     j["last_dt"] = tot.last_dt;
     j["final_rate_max_du_dt"] = tot.rate;
+    j["final_outer_velocity_change"] = tot.outer_change;
     j["final_continuity"] = tot.continuity;
     j["max_continuity"] = tot.max_continuity;
     j["outer_iterations_total"] = tot.outer;
@@ -526,8 +528,9 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     tot.continuity = sr.continuity;
     tot.max_continuity = std::max(tot.max_continuity, sr.continuity);
     tot.rate = sr.max_du / dt;
+    tot.outer_change = sr.velocity_change;
     tot.last_dt = dt;
-    if (c.steady && s.step > 1 && tot.rate < c.tol) tot.converged = true;
+    if (c.steady && s.step > 1 && tot.rate < c.tol) tot.converged = true;  // summary.json has the last outer change too
     std::vector<double> row{s.t, dt, double(sr.outer), sr.mass_residual, sr.continuity, tot.rate, sr.rigidity};
     for (const ParticleState& qm : solver.particles().particles()) {
       const ParticleState q = frame.to_lab(qm);

@@ -9,8 +9,8 @@
 namespace bouncekit::cfd {
 
 void SteadySettings::validate() const {
-  if (!(cfl > 0) || !(dt_max > 0) || !(tol > 0) || max_steps < 1 || !(max_time > 0))
-    throw InputError("steady: need cfl, dt_max, tol, max_time > 0 and max_steps >= 1");
+  if (!(cfl > 0) || !(dt_max > 0) || !(tol > 0) || !(outer_tol > 0) || max_steps < 1 || !(max_time > 0))
+    throw InputError("steady: need cfl, dt_max, tol, outer_tol, max_time > 0 and max_steps >= 1");
 }
 
 double cfl_time_step(const Grid& g, const FlowState& s, double cfl, double dt_max) {
@@ -51,7 +51,7 @@ SteadyReport march_to_steady(SimpleSolver& solver, FlowState& s, const SteadySet
     r.rate = sr.max_du / dt;
     r.t = s.t;
     if (on_step) on_step(sr, s);
-    if (r.steps > 1 && r.rate < set.tol) {
+    if (r.steps > 1 && r.rate < set.tol && sr.velocity_change < set.outer_tol) {
       r.converged = true;
       break;
     }

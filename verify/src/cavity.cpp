@@ -28,6 +28,7 @@ CavityResult run_cavity(int n, double re, const std::filesystem::path& data_dir,
   SteadySettings st;
   st.cfl = march.cfl;
   st.tol = march.steady_tol;
+  st.outer_tol = ss.tol_velocity;  // a pseudo-time step's oscillation must not pass for a steady state
   st.dt_max = 1.0;
   st.max_time = 500.0;
   CavityResult r;

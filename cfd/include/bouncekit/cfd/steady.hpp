@@ -4,6 +4,7 @@
 // caller chooses tol in the units of the case), with dt from a CFL number:
 //   dt = min(dt_max, cfl / max_cells(|u|/dx + |v|/dy)).
 #include <functional>
+#include <limits>
 
 #include "bouncekit/cfd/simple.hpp"
 
@@ -13,6 +14,14 @@ struct SteadySettings {
   double cfl = 1.0;
   double dt_max = 1.0;        // also the first step's dt when the field is at rest
   double tol = 1e-5;          // on max |du| / dt
+  // On the last outer iteration's velocity change / U_ref (StepReport) as
+  // well, if finite: the rate alone accepts an oscillation inside a step that
+  // returns to its start (measured: the Re 1000 cavity at CFL 15 with 2 outer
+  // iterations "settled" 0.048 from Ghia with a last change of 0.10). Off by
+  // default: with the blended DLM rim the change stays above 1e-6 (measured
+  // 2026-12-17: with 1e-6 the Re 20 cylinder marches twice as long, C_D
+  // -0.13%, and the Re 40 one's rate then rises back to 1.7e-5 by t = 400).
+  double outer_tol = std::numeric_limits<double>::infinity();
   long max_steps = 100000;
   double max_time = 1e9;
   void validate() const;
