@@ -133,22 +133,22 @@ struct RigiditySettings {
   // the rigidity residual after 20 / 60 iterations is 1.40e-3 / 4.18e-4, and
   // 6.7e-4 / 1.55e-4 with relaxation 1 (which limit-cycles in a Stokes tube);
   // alpha_p 0.5 or 1, SIMPLEC and 20 ADI sweeps change the 60th by < 0.5%,
-  // alpha_u 0.95 by +21% (measured 2026-12-17). It matters in a sustained contact: in the DKT
-  // kiss N moves by +7% and +5% from 8 to 20 to 40 iterations per step
-  // (dkt-glowinski.toml).
+  // alpha_u 0.95 by +21% (measured 2026-12-17). It matters in a sustained
+  // contact: in the DKT kiss N moves by +7% and +5% from 8 to 20 to 40
+  // iterations per step (dkt-glowinski.toml).
   // Tried and rejected (2026-12-17, branch experiment/implicit-rim): the
   // Brinkman force implicit in the predictor, r a_P (u_P - u*) / dV with
   // r = s phi / (1 - phi), its net moved to the interior faces for eq 3.8.
   // It is worse, presumably because the p' step corrects every face with one
-  // mobility and so fights the stiff rim: on the settling disc the residual after 20 / 60 iterations is
-  // 1.58e-3 / 8.3e-4 and the mass residual at 60 is 7.5e-4 (blended 2.2e-4);
-  // in the DKT kiss at t = 0.25 s the pair falls at 28.2 / 26.7 / 25.8 cm/s
-  // with N = 4.0 / 3.0 / 2.8 buoyant weights at 8 / 20 / 40 iterations
-  // (blended 18.9 / 19.5 / 19.9 cm/s, N 1.45 / 1.55 / 1.62), with Re_max
-  // before the contact 495.0 (blended 493.1). The two rims' fixed points
-  // differ (the rim's share of the zero-sum offset), so the kiss's pair speed
-  // is known only to within these numbers. A cure
-  // would give the rim faces their own mobility in the p' equation (SIMPLE's
+  // mobility and so fights the stiff rim: on the settling disc the residual
+  // after 20 / 60 iterations is 1.58e-3 / 8.3e-4 and the mass residual at 60
+  // is 7.5e-4 (blended 2.2e-4); in the DKT kiss at t = 0.25 s the pair falls
+  // at 28.2 / 26.7 / 25.8 cm/s with N = 4.0 / 3.0 / 2.8 buoyant weights at
+  // 8 / 20 / 40 iterations (blended 18.9 / 19.5 / 19.9 cm/s, N 1.45 / 1.55 /
+  // 1.62), with Re_max before the contact 495.0 (blended 493.1). The two
+  // rims' fixed points differ (the rim's share of the zero-sum offset), so the
+  // kiss's pair speed is known only to within these numbers. A cure would
+  // give the rim faces their own mobility in the p' equation (SIMPLE's
   // d = dV / a_P with the Brinkman term), a matrix that changes whenever the
   // body moves instead of one factored per run.
   double rim_resistance = 10.0;
