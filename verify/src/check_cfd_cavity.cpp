@@ -47,10 +47,10 @@ CheckResult cavity_check(const CheckContext& ctx, double re, double tol) {
   res.items.push_back({"continuity residual after the last step", r.steady.continuity, 1e-12, 0.0, Compare::below,
                        "direct p' solve: round-off (max |net outflow| / (U face area))"});
   // The steady state solves the steady equations only if SIMPLE has
-  // converged there: the last outer iteration changed u by less than SIMPLE's
-  // own tolerance (SimpleSettings::tol_velocity 1e-6), whatever the march.
-  res.items.push_back({"last outer iteration's velocity change / U", r.steady.last_velocity_change, 1e-6, 0.0,
-                       Compare::below, "the steady equations are solved: SIMPLE's tolerance"});
+  // converged there; run_cavity's march requires it (SteadySettings::
+  // outer_tol = SIMPLE's 1e-6), so a march that does not settle fails above.
+  res.items.push_back({"last outer iteration's velocity change / U", r.steady.last_velocity_change, NAN, NAN,
+                       Compare::report, "the march's end requires < 1e-6 (SIMPLE's tolerance)"});
   res.items.push_back({"last outer iteration's mass residual", r.steady.last_mass_residual, NAN, NAN, Compare::report,
                        "before its p' correction"});
   res.items.push_back({"largest end-of-step continuity residual", r.steady.max_continuity, NAN, NAN, Compare::report,
@@ -58,7 +58,7 @@ CheckResult cavity_check(const CheckContext& ctx, double re, double tol) {
   res.items.push_back({"steps with SIMPLE not converged to 1e-6", double(r.steady.unconverged_steps), NAN, NAN,
                        Compare::report,
                        "of " + std::to_string(r.steady.steps) +
-                           (march.max_outer < 10 ? " (pseudo-time: a step need not converge, the steady state does)" : "")});
+                           (march.theta == 1 ? " (pseudo-time: a step need not converge, the steady state does)" : "")});
   if (!ctx.report_dir.empty()) {
     std::string dat = "# bouncekit cfd cavity: u(0.5, y) and v(x, 0.5) against Ghia et al. 1982\n"
                       "# block 0: y, u, u_Ghia; block 1: x, v, v_Ghia\n";
