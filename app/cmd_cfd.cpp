@@ -78,8 +78,8 @@ Runner add_bench_cfd(CLI::App& app) {
     const double med = j.value("median_step_seconds", 0.0), dt = j["last_dt"].get<double>();
     std::printf("bench-cfd %s: %ld cells, %ld steps, %.1f outer iterations per step\n", o->case_file.c_str(),
                 j["cells"].get<long>(), n, double(outer) / double(n));
-    std::printf("  median step %.4f s; %.3f us per cell per outer iteration\n", med,
-                j["us_per_cell_per_outer_iteration"].get<double>());
+    std::printf("  median step %.4f s; %.3f us per cell per outer iteration; %.2f ADI sweeps per momentum solve\n", med,
+                j["us_per_cell_per_outer_iteration"].get<double>(), j["momentum_sweeps_per_solve"].get<double>());
     std::printf("  breakdown of %.2f s in steps: momentum %.1f%%, p' %.1f%%, rigidity %.1f%%, other %.1f%%; I/O %.2f s; "
                 "p' factorisation %.3f s (once)\n",
                 total, 100 * mom / total, 100 * pre / total, 100 * rig / total, 100 * (total - mom - pre - rig) / total,

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <vector>
 
 namespace bouncekit::cfd::detail {
@@ -64,46 +65,62 @@ inline double residual_l2(const System& s, const std::vector<double>& x) {
 // Periodic rows are cyclic tridiagonal (Sherman-Morrison, Numerical Recipes'
 // cyclic): the factors are of the modified matrix, and the correction vector
 // z with its denominator is also fixed.
+// The storage is kept between factorisations of same-sized systems.
 struct LineFactors {
   std::vector<double> row_c, row_inv, col_c, col_inv, z;
   std::vector<double> z_den, beta_over_gamma;  // per row (cyclic only)
-  explicit LineFactors(const System& s)
-      : row_c(s.aP.size()), row_inv(s.aP.size()), col_c(s.aP.size()), col_inv(s.aP.size()) {
+  LineFactors() = default;
+  explicit LineFactors(const System& s) { factor(s); }
+  void factor(const System& s) {
+    for (auto* v : {&row_c, &row_inv, &col_c, &col_inv}) v->resize(s.aP.size());
     const int ni = s.ni, nj = s.nj, n = s.cyclic ? s.np : ni;
+    // Cyclic rows: the first and last diagonals of the modified matrix.
+    std::vector<double> d0(nj), dn(nj), beta(nj, 0.0), gamma(nj, 0.0), alpha(nj, 0.0);
+    for (int j = 0; j < nj; ++j) {
+      const std::size_t k0 = std::size_t(j) * ni;
+      d0[j] = s.aP[k0];
+      dn[j] = s.aP[k0 + n - 1];
+      if (!s.cyclic) continue;
+      beta[j] = -s.wW[k0];           // matrix entry (0, n-1)
+      alpha[j] = -s.wE[k0 + n - 1];  // matrix entry (n-1, 0)
+      gamma[j] = -s.aP[k0];
+      d0[j] -= gamma[j];
+      dn[j] -= alpha[j] * beta[j] / gamma[j];
+    }
+    // Each line's recurrence waits on a division per node, so a block of
+    // rows is eliminated together: their chains overlap in the pipeline.
+    // The arithmetic of each line is unchanged (measured: 8% of a cavity
+    // step in the line-by-line order).
+    constexpr int kBlock = 8;
+    for (int j0 = 0; j0 < nj; j0 += kBlock) {
+      const int j1 = std::min(nj, j0 + kBlock);
+      for (int i = 0; i < n; ++i)
+        for (int j = j0; j < j1; ++j) {
+          const std::size_t k = std::size_t(j) * ni + i;
+          const double di = i == 0 ? d0[j] : i == n - 1 ? dn[j] : s.aP[k];
+          const double den = di - (i > 0 ? s.aW[k] * row_c[k - 1] : 0.0);
+          row_inv[k] = 1.0 / den;
+          row_c[k] = (i + 1 < n ? s.aE[k] : 0.0) * row_inv[k];
+        }
+    }
     if (s.cyclic) {
       z.assign(s.aP.size(), 0.0);
       z_den.resize(nj);
       beta_over_gamma.resize(nj);
-    }
-    std::vector<double> r(n);
-    for (int j = 0; j < nj; ++j) {
-      const std::size_t k0 = std::size_t(j) * ni;
-      double di0 = s.aP[k0], din = s.aP[k0 + n - 1];
-      double beta = 0, gamma = 0, alpha = 0;
-      if (s.cyclic) {
-        beta = -s.wW[k0];            // matrix entry (0, n-1)
-        alpha = -s.wE[k0 + n - 1];   // matrix entry (n-1, 0)
-        gamma = -s.aP[k0];
-        di0 -= gamma;
-        din -= alpha * beta / gamma;
-      }
-      for (int i = 0; i < n; ++i) {
-        const std::size_t k = k0 + i;
-        const double di = i == 0 ? di0 : i == n - 1 ? din : s.aP[k];
-        const double den = di - (i > 0 ? s.aW[k] * row_c[k - 1] : 0.0);
-        row_inv[k] = 1.0 / den;
-        row_c[k] = (i + 1 < n ? s.aE[k] : 0.0) * row_inv[k];
-      }
-      if (!s.cyclic) continue;
-      std::fill(r.begin(), r.end(), 0.0);
-      r[0] = gamma;
-      r[n - 1] = alpha;
-      solve_row(s, k0, n, r.data(), &z[k0]);
-      beta_over_gamma[j] = beta / gamma;
-      z_den[j] = 1.0 + z[k0] + beta_over_gamma[j] * z[k0 + n - 1];
-    }
-    for (int i = 0; i < ni; ++i)
+      std::vector<double> r(n);
       for (int j = 0; j < nj; ++j) {
+        const std::size_t k0 = std::size_t(j) * ni;
+        std::fill(r.begin(), r.end(), 0.0);
+        r[0] = gamma[j];
+        r[n - 1] = alpha[j];
+        solve_row(s, k0, n, r.data(), &z[k0]);
+        beta_over_gamma[j] = beta[j] / gamma[j];
+        z_den[j] = 1.0 + z[k0] + beta_over_gamma[j] * z[k0 + n - 1];
+      }
+    }
+    // The columns, one row of nodes at a time: contiguous and independent.
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
         const std::size_t k = std::size_t(j) * ni + i;
         const double den = s.aP[k] - (j > 0 ? s.aS[k] * col_c[k - ni] : 0.0);
         col_inv[k] = 1.0 / den;
@@ -124,15 +141,18 @@ struct LineFactors {
 // until the residual has dropped by `reduction` or max_sweeps; returns the
 // sweeps taken. `residuals`, if given, receives the residual after each sweep
 // (the one the stopping test used: unit.cfd_line_solver checks it).
+// `work`, if given, holds the factors' storage between calls.
 inline int adi(const System& s, std::vector<double>& x, int max_sweeps, double reduction,
-               std::vector<double>* residuals = nullptr) {
+               std::vector<double>* residuals = nullptr, LineFactors* work = nullptr) {
   const int ni = s.ni, nj = s.nj, n = s.cyclic ? s.np : ni;
   const double r0 = residual_l2(s, x);
   if (r0 == 0) {
     s.copy_columns(x);
     return 0;
   }
-  const LineFactors lu(s);
+  LineFactors local;
+  LineFactors& lu = work ? *work : local;
+  lu.factor(s);
   std::vector<double> r(std::max(ni, nj));
   int sweep = 0;
   for (; sweep < max_sweeps;) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "line_solver.hpp"
@@ -66,13 +68,16 @@ class QuickLine {
 };
 
 // One face of a momentum control volume, seen from its node P.
+// No default member values: u_faces and v_faces set every field, and
+// zeroing the 200-byte Faces4 first (a `rep stos`) was measured at a fifth
+// of their time on the Re 1000 cavity.
 struct Face {
-  double F = 0;      // outward volume flux
-  double D = 0;      // diffusive conductance mu A / delta
-  double nb = 0;     // neighbour value
-  bool fixed = false;  // neighbour is a boundary value (goes to the source)
-  bool wrap = false;   // neighbour is across the periodic seam (axis 1)
-  double dq = 0;     // QUICK - upwind face value
+  double F;      // outward volume flux
+  double D;      // diffusive conductance mu A / delta
+  double nb;     // neighbour value
+  bool fixed;    // neighbour is a boundary value (goes to the source)
+  bool wrap;     // neighbour is across the periodic seam (axis 1)
+  double dq;     // QUICK - upwind face value
 };
 
 // The four faces (W, E, S, N) of every interior momentum node, from the
@@ -80,7 +85,7 @@ struct Face {
 // implicit sink coefficient of the node (the hoop stress, axisymmetric v only).
 struct Faces4 {
   Face f[4];
-  double sink = 0;
+  double sink;
 };
 
 // A face on an outflow side. Its neighbour node is the ghost equal to the
@@ -134,10 +139,35 @@ inline double u_vol(const Grid& g, const Boundary& bc, int i, int j) {
   return g.u_volume(i, j);
 }
 
+// The parts of a momentum node's operator that depend on the grid only, so
+// they are built once per run (MomentumPredictor) rather than at every
+// iterate: the diffusive conductances mu A / delta of the W, E, S, N faces
+// (zero through an outflow side) and the implicit sink (the hoop stress).
+struct NodeCoefficients {
+  std::array<double, 4> D{};
+  double sink = 0;
+};
+
 // u-node (i, j): 1 <= i <= nx-1, and i = 0 (the seam) when periodic in axis 1.
-Faces4 u_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double mu, const XFaceField& u,
-               const YFaceField& v, int i, int j) {
+NodeCoefficients u_coefficients(const Grid& g, const Boundary& bc, double mu, int i, int j) {
   const Axis &X = g.x(), &Y = g.y();
+  const int nx = g.nx(), ny = g.ny();
+  const bool per = bc.periodic1();
+  const double Ax = g.xface_area(j);
+  const int cw = per ? wrap_index(i - 1, nx) : i - 1;
+  const double gap = 0.5 * X.width(cw) + 0.5 * X.width(i);
+  NodeCoefficients c;
+  c.D = {mu * Ax / X.width(cw), mu * Ax / X.width(i), mu * gap * g.metric_face(j) / Y.centre_gap(j),
+         mu * gap * g.metric_face(j + 1) / Y.centre_gap(j + 1)};
+  if (j == 0 && bc.is(Side::south, BcKind::outflow)) c.D[2] = 0;
+  if (j + 1 == ny && bc.is(Side::north, BcKind::outflow)) c.D[3] = 0;
+  return c;
+}
+
+// u-node (i, j), with its grid-only coefficients c (u_coefficients).
+Faces4 u_faces(const Grid& g, const Boundary& bc, const QuickTables& q, const NodeCoefficients& c, const XFaceField& u,
+               const YFaceField& v, int i, int j) {
+  const Axis& X = g.x();
   const int nx = g.nx(), ny = g.ny();
   const bool per = bc.periodic1(), axis = bc.axis_south();
   const bool outS = bc.is(Side::south, BcKind::outflow), outN = bc.is(Side::north, BcKind::outflow);
@@ -156,7 +186,7 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double m
     const double Fw = 0.5 * (uW + u(i, j)) * Ax;
     Face& w = r.f[0];
     w.F = -Fw;
-    w.D = mu * Ax / ww;
+    w.D = c.D[0];
     w.nb = uW;
     w.fixed = !per && (i - 1 == 0);
     w.wrap = per && i == 0;
@@ -164,7 +194,7 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double m
     const double Fe = 0.5 * (u(i, j) + u(i + 1, j)) * Ax;  // u(nx, j) = u(0, j) when periodic
     Face& e = r.f[1];
     e.F = Fe;
-    e.D = mu * Ax / X.width(i);
+    e.D = c.D[1];
     e.nb = u(i + 1, j);
     e.fixed = !per && (i + 1 == nx);
     e.wrap = per && (i + 1 == nx);
@@ -176,35 +206,64 @@ Faces4 u_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double m
   auto vy = [&](int m) {
     return m == 0 ? (axis || outS ? u(i, 0) : uS) : m == ny + 1 ? (outN ? u(i, ny - 1) : uN) : u(i, m - 1);
   };
-  const double hw = 0.5 * ww, he = 0.5 * X.width(i), gap = hw + he;
+  const double hw = 0.5 * ww, he = 0.5 * X.width(i);
   {
     // On the axis metric_face(0) = 0: no flux, no conductance.
     const double Fs = (v(cw, j) * hw + v(i, j) * he) * g.metric_face(j);
     Face& s = r.f[2];
     s.F = -Fs;
-    s.D = mu * gap * g.metric_face(j) / Y.centre_gap(j);
+    s.D = c.D[2];
     s.nb = vy(j);
     s.fixed = (j == 0);
+    s.wrap = false;
     s.dq = q.uy(vy, j, Fs);
     if (j == 0 && outS) outflow_face(s);
     const double Fn = (v(cw, j + 1) * hw + v(i, j + 1) * he) * g.metric_face(j + 1);
     Face& n = r.f[3];
     n.F = Fn;
-    n.D = mu * gap * g.metric_face(j + 1) / Y.centre_gap(j + 1);
+    n.D = c.D[3];
     n.nb = vy(j + 2);
     n.fixed = (j + 1 == ny);
+    n.wrap = false;
     n.dq = q.uy(vy, j + 1, Fn);
     if (j + 1 == ny && outN) outflow_face(n);
   }
+  r.sink = c.sink;
   return r;
 }
 
 // v-node (i, j), 1 <= j <= ny-1.
-Faces4 v_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double mu, const XFaceField& u,
+NodeCoefficients v_coefficients(const Grid& g, const Boundary& bc, double mu, int i, int j) {
+  const Axis &X = g.x(), &Y = g.y();
+  const int nx = g.nx();
+  const bool per = bc.periodic1(), axi = g.geometry() == Geometry::axisymmetric;
+  const double gap = 0.5 * Y.width(j - 1) + 0.5 * Y.width(j);
+  // The v-cell's face normal to axis 1. Axisymmetric: the exact integral of
+  // r dr over the cell's radial span, as in its volume.
+  const double Ay = axi ? g.v_volume(i, j) / X.width(i) : gap * g.metric_face(j);
+  NodeCoefficients c;
+  c.D = {mu * Ay / (per && i == 0 ? seam_gap(X) : X.centre_gap(i)),
+         mu * Ay / (per && i + 1 == nx ? seam_gap(X) : X.centre_gap(i + 1)),
+         mu * (X.width(i) * g.metric_centre(j - 1)) / Y.width(j - 1), mu * (X.width(i) * g.metric_centre(j)) / Y.width(j)};
+  if (i == 0 && bc.is(Side::west, BcKind::outflow)) c.D[0] = 0;
+  if (i + 1 == nx && bc.is(Side::east, BcKind::outflow)) c.D[1] = 0;
+  // Hoop stress. The viscous term here is the Laplacian form mu lap(u)
+  // (uniform mu, div u = 0: div 2 mu D = mu lap u), whose radial component in
+  // (z, r) is mu [ (1/r) d/dr (r du_r/dr) + d2u_r/dz2 - u_r / r^2 ]. The fluxes
+  // (v_faces) are the first two; the last, integrated over the v-cell, is
+  // -mu u_r V / r^2 (with r at the v-node). The stress-divergence form
+  // writes it as -2 mu u_r / r^2 together with the transpose-gradient terms,
+  // which the Laplacian form has already folded in.
+  if (axi) c.sink = mu * g.v_volume(i, j) / (Y.face[j] * Y.face[j]);
+  return c;
+}
+
+// v-node (i, j), with its grid-only coefficients c (v_coefficients).
+Faces4 v_faces(const Grid& g, const Boundary& bc, const QuickTables& q, const NodeCoefficients& c, const XFaceField& u,
                const YFaceField& v, int i, int j) {
   const Axis &X = g.x(), &Y = g.y();
   const int nx = g.nx(), ny = g.ny();
-  const bool per = bc.periodic1(), axi = g.geometry() == Geometry::axisymmetric;
+  const bool per = bc.periodic1();
   const bool outW = bc.is(Side::west, BcKind::outflow), outE = bc.is(Side::east, BcKind::outflow);
   const double vW = bc[Side::west].tangential, vE = bc[Side::east].tangential;
   Faces4 r;
@@ -216,15 +275,12 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double m
   };
   auto pvx = [&](int m) { return v(wrap_index(m - nx - 1, nx), j); };
   auto dq_x = [&](int m, double F) { return per ? q.vx(pvx, m + nx, F) : q.vx(vx, m, F); };
-  const double hs = 0.5 * Y.width(j - 1), hn = 0.5 * Y.width(j), gap = hs + hn;
-  // The v-cell's face normal to axis 1. Axisymmetric: the exact integral of
-  // r dr over the cell's radial span, as in its volume.
-  const double Ay = axi ? g.v_volume(i, j) / X.width(i) : gap * g.metric_face(j);
+  const double hs = 0.5 * Y.width(j - 1), hn = 0.5 * Y.width(j);
   {
     const double Fw = (u(i, j - 1) * hs * g.metric_centre(j - 1) + u(i, j) * hn * g.metric_centre(j));
     Face& w = r.f[0];
     w.F = -Fw;
-    w.D = mu * Ay / (per && i == 0 ? seam_gap(X) : X.centre_gap(i));
+    w.D = c.D[0];
     w.nb = per && i == 0 ? v(nx - 1, j) : vx(i);
     w.fixed = !per && (i == 0);
     w.wrap = per && (i == 0);
@@ -233,7 +289,7 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double m
     const double Fe = (u(i + 1, j - 1) * hs * g.metric_centre(j - 1) + u(i + 1, j) * hn * g.metric_centre(j));
     Face& e = r.f[1];
     e.F = Fe;
-    e.D = mu * Ay / (per && i + 1 == nx ? seam_gap(X) : X.centre_gap(i + 1));
+    e.D = c.D[1];
     e.nb = per && i + 1 == nx ? v(0, j) : vx(i + 2);
     e.fixed = !per && (i + 1 == nx);
     e.wrap = per && (i + 1 == nx);
@@ -247,27 +303,22 @@ Faces4 v_faces(const Grid& g, const Boundary& bc, const QuickTables& q, double m
     const double Fs = 0.5 * (v(i, j - 1) + v(i, j)) * As;
     Face& s = r.f[2];
     s.F = -Fs;
-    s.D = mu * As / Y.width(j - 1);
+    s.D = c.D[2];
     s.nb = v(i, j - 1);
     s.fixed = (j - 1 == 0);
+    s.wrap = false;
     s.dq = q.vy(vy, j - 1, Fs);
     const double An = X.width(i) * g.metric_centre(j);
     const double Fn = 0.5 * (v(i, j) + v(i, j + 1)) * An;
     Face& n = r.f[3];
     n.F = Fn;
-    n.D = mu * An / Y.width(j);
+    n.D = c.D[3];
     n.nb = v(i, j + 1);
     n.fixed = (j + 1 == ny);
+    n.wrap = false;
     n.dq = q.vy(vy, j, Fn);
   }
-  // Hoop stress. The viscous term here is the Laplacian form mu lap(u)
-  // (uniform mu, div u = 0: div 2 mu D = mu lap u), whose radial component in
-  // (z, r) is mu [ (1/r) d/dr (r du_r/dr) + d2u_r/dz2 - u_r / r^2 ]. The fluxes
-  // above are the first two; the last, integrated over the v-cell, is
-  // -mu u_r V / r^2 (with r at the v-node). The stress-divergence form
-  // writes it as -2 mu u_r / r^2 together with the transpose-gradient terms,
-  // which the Laplacian form has already folded in.
-  if (axi) r.sink = mu * g.v_volume(i, j) / (Y.face[j] * Y.face[j]);
+  r.sink = c.sink;
   return r;
 }
 
@@ -317,17 +368,54 @@ inline void fill_row(System& sys, std::size_t k, const Faces4& f, double rho, do
 
 }  // namespace
 
-MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt,
-                               double theta, const FlowState* body) {
+// The grid-only tables of a run, and the systems' storage between calls.
+struct MomentumPredictor::Impl {
+  int nx, ny;
+  double mu;
+  QuickTables q;
+  std::vector<NodeCoefficients> cu, cv;  // per u-node (x-face) and v-node (y-face), the fields' layout
+  System su, sv;
+  detail::LineFactors lu, lv;
+  Impl(const Grid& g, const Boundary& bc, double mu_)
+      : nx(g.nx()), ny(g.ny()), mu(mu_), q(quick_tables(g, bc)), cu(std::size_t(nx + 1) * ny),
+        cv(std::size_t(nx) * (ny + 1)), su(nx + 1, ny), sv(nx, ny + 1) {
+    const int i0 = bc.periodic1() ? 0 : 1;
+    for (int j = 0; j < ny; ++j)
+      for (int i = i0; i < nx; ++i) cu[std::size_t(j) * (nx + 1) + i] = u_coefficients(g, bc, mu, i, j);
+    for (int j = 1; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) cv[std::size_t(j) * nx + i] = v_coefficients(g, bc, mu, i, j);
+    if (bc.periodic1()) {
+      su.np = sv.np = nx;
+      su.cyclic = sv.cyclic = true;
+    }
+  }
+  const NodeCoefficients& at_u(int i, int j) const { return cu[std::size_t(j) * (nx + 1) + i]; }
+  const NodeCoefficients& at_v(int i, int j) const { return cv[std::size_t(j) * nx + i]; }
+  void check(const Grid& g, const Material& m) const {
+    if (g.nx() != nx || g.ny() != ny || m.mu != mu)
+      throw std::logic_error("MomentumPredictor: called with another grid or viscosity than it was built for");
+  }
+};
+
+MomentumPredictor::MomentumPredictor(const Grid& g, const Boundary& bc, double mu)
+    : impl_(std::make_unique<Impl>(g, bc, mu)) {}
+MomentumPredictor::~MomentumPredictor() = default;
+MomentumPredictor::MomentumPredictor(MomentumPredictor&&) noexcept = default;
+MomentumPredictor& MomentumPredictor::operator=(MomentumPredictor&&) noexcept = default;
+
+MomentumExplicit MomentumPredictor::explicit_part(const Grid& g, const Boundary& bc, const Material& m,
+                                                  const FlowState& s, double dt, double theta,
+                                                  const FlowState* body) const {
+  impl_->check(g, m);
+  const Impl& t = *impl_;
   MomentumExplicit ex{XFaceField(g), YFaceField(g)};
   const FlowState& b = body ? *body : s;
   const int nx = g.nx(), ny = g.ny();
   const int i0 = bc.periodic1() ? 0 : 1;
-  const QuickTables q = quick_tables(g, bc);
   for (int j = 0; j < ny; ++j)
     for (int i = i0; i < nx; ++i) {
       const double rho = m.rho_u(i, j), rc = convect(m, rho);
-      const Faces4 f = u_faces(g, bc, q, m.mu, s.u, s.v, i, j);
+      const Faces4 f = u_faces(g, bc, t.q, t.at_u(i, j), s.u, s.v, i, j);
       const double vol = u_vol(g, bc, i, j);  // rho V u^n / dt, plus the excess's correction (0 without bodies)
       ex.ru(i, j) = rho * vol / dt * s.u(i, j) + (rho - rc) * vol / dt * (b.u(i, j) - s.u(i, j)) +
                     (1 - theta) * apply_L(f, s.u(i, j), rc);
@@ -335,7 +423,7 @@ MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const double rho = m.rho_v(i, j), rc = convect(m, rho);
-      const Faces4 f = v_faces(g, bc, q, m.mu, s.u, s.v, i, j);
+      const Faces4 f = v_faces(g, bc, t.q, t.at_v(i, j), s.u, s.v, i, j);
       const double vol = g.v_volume(i, j);
       ex.rv(i, j) = rho * vol / dt * s.v(i, j) + (rho - rc) * vol / dt * (b.v(i, j) - s.v(i, j)) +
                     (1 - theta) * apply_L(f, s.v(i, j), rc);
@@ -343,25 +431,26 @@ MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material
   return ex;
 }
 
-MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Material& m, const MomentumExplicit& ex,
-                                double dt, const MomentumSettings& set, FlowState& s) {
+MomentumResult MomentumPredictor::predict(const Grid& g, const Boundary& bc, const Material& m,
+                                          const MomentumExplicit& ex, double dt, const MomentumSettings& set,
+                                          FlowState& s) {
+  impl_->check(g, m);
+  Impl& t = *impl_;
   const int nx = g.nx(), ny = g.ny();
   MomentumResult res{XFaceField(g), YFaceField(g), XFaceField(g), YFaceField(g), 0, 0};
-  // Both systems are linearised about the same iterate (u, v): assemble both, then solve.
+  // Both systems are linearised about the same iterate (u, v): assemble both,
+  // then solve. Every row is rewritten here (the boundary rows' b, the
+  // interior rows' coefficients; the seam links wW, wE on the same rows each
+  // time), so the storage of the last call needs no reset.
   const bool per = bc.periodic1(), axi = g.geometry() == Geometry::axisymmetric;
   const int i0 = per ? 0 : 1;
-  System su(nx + 1, ny), sv(nx, ny + 1);
-  const QuickTables q = quick_tables(g, bc);
-  if (per) {
-    su.np = sv.np = nx;
-    su.cyclic = sv.cyclic = true;
-  }
+  System &su = t.su, &sv = t.sv;
   for (int j = 0; j < ny; ++j) {
     su.b[std::size_t(j) * (nx + 1)] = s.u(0, j);
     su.b[std::size_t(j) * (nx + 1) + nx] = s.u(nx, j);
     for (int i = i0; i < nx; ++i) {
       const std::size_t k = std::size_t(j) * (nx + 1) + i;
-      const Faces4 f = u_faces(g, bc, q, m.mu, s.u, s.v, i, j);
+      const Faces4 f = u_faces(g, bc, t.q, t.at_u(i, j), s.u, s.v, i, j);
       const int iw = per && i == 0 ? nx - 1 : i - 1;
       fill_row(su, k, f, m.rho_u(i, j), convect(m, m.rho_u(i, j)), u_vol(g, bc, i, j), dt, ex.ru(i, j),
                (s.p(iw, j) - s.p(i, j)) * g.xface_area(j), s.fx(i, j) + (m.rho_u(i, j) - m.rho_ref) * m.gravity1, set.alpha_u,
@@ -377,7 +466,7 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
   for (int j = 1; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const std::size_t k = std::size_t(j) * nx + i;
-      const Faces4 f = v_faces(g, bc, q, m.mu, s.u, s.v, i, j);
+      const Faces4 f = v_faces(g, bc, t.q, t.at_v(i, j), s.u, s.v, i, j);
       // The pressure force: planar, the pressure difference times the
       // v-cell's face normal to axis 2. Axisymmetric, the gradient times the
       // volume: the pressure on the v-cell's sloping sides (p dA_r of the hoop
@@ -389,8 +478,8 @@ MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Materia
       res.ap_v(i, j) = sv.aP[k];
       res.nb_v(i, j) = sv.aW[k] + sv.aE[k] + sv.aS[k] + sv.aN[k] + sv.wW[k] + sv.wE[k];
     }
-  res.sweeps_u = adi(su, s.u.data(), set.max_sweeps, set.sweep_reduction);
-  res.sweeps_v = adi(sv, s.v.data(), set.max_sweeps, set.sweep_reduction);
+  res.sweeps_u = adi(su, s.u.data(), set.max_sweeps, set.sweep_reduction, nullptr, &t.lu);
+  res.sweeps_v = adi(sv, s.v.data(), set.max_sweeps, set.sweep_reduction, nullptr, &t.lv);
   return res;
 }
 

@@ -89,6 +89,7 @@ void unpack(const double* a, ParticleState& p) {
 // Accumulated over the whole run (kept in the checkpoint, so a resumed run's summary covers it all).
 struct Totals {
   long outer = 0, unconverged = 0;
+  long sweeps = 0;  // ADI sweeps of the momentum predictor, u and v
   double max_continuity = 0, continuity = 0, rate = 0, last_dt = 0;
   double outer_change = 0;  // the last outer iteration's velocity change / U_ref
   double s_momentum = 0, s_pressure = 0, s_rigidity = 0, s_io = 0, s_step = 0;
@@ -201,6 +202,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     tot.last_dt = k.real("dt");
     tot.outer = long(k.integer("outer_total"));
     tot.unconverged = long(k.integer("unconverged_steps"));
+    if (k.has("sweeps_total")) tot.sweeps = long(k.integer("sweeps_total"));
     tot.max_continuity = k.real("max_continuity");
     tot.continuity = k.real("continuity");
     tot.rate = k.real("rate");
@@ -331,6 +333,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     k.set("dt", tot.last_dt);
     k.set("outer_total", std::int64_t(tot.outer));
     k.set("unconverged_steps", std::int64_t(tot.unconverged));
+    k.set("sweeps_total", std::int64_t(tot.sweeps));
     k.set("max_continuity", tot.max_continuity);
     k.set("continuity", tot.continuity);
     k.set("rate", tot.rate);
@@ -401,6 +404,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     j["max_continuity"] = tot.max_continuity;
     j["outer_iterations_total"] = tot.outer;
     j["unconverged_steps"] = tot.unconverged;
+    j["momentum_sweeps_per_solve"] = tot.outer > 0 ? double(tot.sweeps) / (2.0 * double(tot.outer)) : 0.0;
     j["cells"] = g.cells();
     j["resumed_from_step"] = resumed_from;
     if (!branched.empty()) j["branched_from"] = branched;
@@ -524,6 +528,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     tot.s_pressure += sr.seconds_pressure;
     tot.s_rigidity += sr.seconds_rigidity;
     tot.outer += sr.outer;
+    tot.sweeps += sr.sweeps;
     if (!sr.converged) ++tot.unconverged;
     tot.continuity = sr.continuity;
     tot.max_continuity = std::max(tot.max_continuity, sr.continuity);

@@ -38,6 +38,7 @@ SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings 
     : grid_(std::move(grid)), bc_(bc), bc_old_(bc), mat_(std::move(mat)), set_(set), u_ref_(u_ref) {
   set_.validate();
   bc_.validate(grid_);
+  momentum_ = std::make_unique<MomentumPredictor>(grid_, bc_, mat_.mu);
   if (!(u_ref_ > 0)) throw InputError("simple: the reference velocity must be > 0");
   if (mat_.rho_u.ni() != grid_.nx() + 1 || mat_.rho_v.nj() != grid_.ny() + 1)
     throw InputError("simple: the material fields do not match the grid");
@@ -124,7 +125,7 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
     particles_.impose_rigid_velocity(grid_, *body);
   }
   const MomentumExplicit ex =
-      explicit_part(grid_, bc_old_, mat_, s, dt, set_.momentum.theta, body ? &*body : nullptr);
+      momentum_->explicit_part(grid_, bc_old_, mat_, s, dt, set_.momentum.theta, body ? &*body : nullptr);
   apply_boundary_velocity(grid_, bc_, s.u, s.v);
   rep.seconds_momentum += since(t0);
   particles_.begin_step(dt);
@@ -133,10 +134,11 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
     const XFaceField uk = s.u;
     const YFaceField vk = s.v;
     t0 = Clock::now();
-    const MomentumResult mr = predict_velocity(grid_, bc_, mat_, ex, dt, set_.momentum, s);
+    const MomentumResult mr = momentum_->predict(grid_, bc_, mat_, ex, dt, set_.momentum, s);
     apply_outflow_velocity(grid_, bc_, s.u, s.v);  // from u*: held fixed (Neumann) in the p' solve
     const double tau = correction_scale(grid_, mat_, mr, set_.simplec, dt);
     rep.seconds_momentum += since(t0);
+    rep.sweeps += mr.sweeps_u + mr.sweeps_v;
     t0 = Clock::now();
     const PressureCorrection pc = correct_pressure(grid_, pc_, *solver_, tau, set_.alpha_p, u_ref_, s,
                                                    set_.viscous_pressure ? set_.momentum.theta * mat_.mu : 0.0);

@@ -31,6 +31,8 @@
 // Each line is LU-factored once per solve (the matrix is fixed across its
 // sweeps: 2.8 sweeps per solve on the §5.1 case), and the QUICK weights once
 // per call (they depend on the grid only).
+#include <memory>
+
 #include "bouncekit/cfd/boundary.hpp"
 #include "bouncekit/cfd/grid.hpp"
 #include "bouncekit/cfd/state.hpp"
@@ -58,8 +60,6 @@ struct MomentumExplicit {
   XFaceField ru;
   YFaceField rv;
 };
-MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt,
-                               double theta, const FlowState* body = nullptr);
 
 // Diagonals of the (under-relaxed) momentum systems: what SIMPLE's velocity
 // correction d = A / a_P needs.
@@ -71,9 +71,34 @@ struct MomentumResult {
   int sweeps_u = 0, sweeps_v = 0;
 };
 
-// One predictor solve: overwrites s.u, s.v (interior faces) with u*, v* solving
-// the linearised CN momentum equations with the current pressure s.p.
-MomentumResult predict_velocity(const Grid& g, const Boundary& bc, const Material& m, const MomentumExplicit& ex,
-                                double dt, const MomentumSettings& set, FlowState& s);
+// The momentum predictor of one run. What depends on the grid only (the
+// QUICK weights, the diffusive conductances, the hoop-stress sink) is built
+// once, and the systems' and line factors' storage is kept between outer
+// iterations. Measured with bench-cfd, alternating the binaries (min of 4,
+// 2026-12-17), together with the blocked line factorisation and the
+// unzeroed Faces4 of momentum.cpp: 0.474 -> 0.352 us per cell per outer
+// iteration on the Re 1000 cavity (128^2), 0.463 -> 0.386 on the paper's
+// §5.1 case; every output bit-identical.
+// Every call must pass the grid and viscosity it was built for, and a
+// boundary of the same kinds (its velocities may change); std::logic_error
+// otherwise.
+class MomentumPredictor {
+ public:
+  MomentumPredictor(const Grid& g, const Boundary& bc, double mu);
+  ~MomentumPredictor();
+  MomentumPredictor(MomentumPredictor&&) noexcept;
+  MomentumPredictor& operator=(MomentumPredictor&&) noexcept;
+
+  MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt,
+                                 double theta, const FlowState* body = nullptr) const;
+  // One predictor solve: overwrites s.u, s.v (interior faces) with u*, v*
+  // solving the linearised CN momentum equations with the current pressure s.p.
+  MomentumResult predict(const Grid& g, const Boundary& bc, const Material& m, const MomentumExplicit& ex, double dt,
+                         const MomentumSettings& set, FlowState& s);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace bouncekit::cfd

@@ -59,6 +59,7 @@ struct StepReport {
   double continuity = 0;       // after the last correction
   double rigidity = 0;         // max phi |u - u_P| / U_ref before the last force update (0 without particles)
   double max_du = 0;           // max |u^{n+1} - u^n| over the step
+  long sweeps = 0;             // ADI sweeps of the u and v predictor solves, summed over the outer iterations
   double seconds_momentum = 0, seconds_pressure = 0, seconds_rigidity = 0;
 };
 
@@ -112,6 +113,7 @@ class SimpleSolver {
   ParticleSystem particles_;
   PoissonCoefficients pc_;
   std::unique_ptr<PressureSolver> solver_;
+  std::unique_ptr<MomentumPredictor> momentum_;  // built once the boundary is validated
   double seconds_factor_ = 0;
 };
 
