@@ -23,6 +23,7 @@ CavityResult run_cavity(int n, double re, const std::filesystem::path& data_dir,
   SimpleSettings ss;  // defaults: alpha_u = alpha_p = 0.8, tolerances 1e-6
   ss.momentum.theta = march.theta;
   ss.max_outer = march.max_outer;
+  ss.momentum.max_sweeps = march.max_sweeps;
   SimpleSolver solver(g, bc, Material(g, 1.0, 1.0 / re), ss, 1.0);
   FlowState s(g);
   SteadySettings st;
