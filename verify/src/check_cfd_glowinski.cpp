@@ -27,7 +27,10 @@
 // check is open (check.cpp) while Re_max misses by that hair.
 // Measured (--full, 453 s): before the contact v2 changes by 0.39% with dt
 // 0.0005 and by 2.3% with h 0.0066, and Re_max before it is 492.4 and 497.0
-// (the base 493.5): it is converged, 5-6% above the paper's 470. After the
+// (the base 493.5): it is converged, 5-6% above the paper's 470. Nor is it
+// the domain's length (quick grid to t = 0.19 s, 2026-12-17): 7.5 cm tall
+// with the discs 16 d above the inflow (the case file: 6 d) gives 493.3, with
+// 22 d of outflow above them (12 d) 493.1, against 493.14. After the
 // kiss the pair falls joined and faster until it tumbles (Re 537-564 at
 // t = 0.3 s in the runs that have not yet tumbled; chaotic, not checked).
 // h_min 2.6% d: the contact starts 1.4 ms earlier.
