@@ -17,8 +17,8 @@ using detail::System;
 
 // The QUICK - upwind face value of one line of nodes as weights of three
 // nodes. The weights depend on the node and face positions only, which are
-// fixed for a run, so they are built once per call for each line (O(nx + ny))
-// instead of at every face of every iterate.
+// fixed for a run, so they are built once per run for each line (O(nx + ny),
+// MomentumPredictor) instead of at every face of every iterate.
 //
 // Face k lies between nodes k and k+1 of a line of n nodes. For a flux from
 // k to k+1 (F >= 0) the face value is the quadratic through nodes k-1, k, k+1

@@ -29,8 +29,8 @@
 // then y columns), a few sweeps per outer iteration: SIMPLE needs only a
 // loose inner solve, and a sweep costs O(cells) without assembling a matrix.
 // Each line is LU-factored once per solve (the matrix is fixed across its
-// sweeps: 2.8 sweeps per solve on the §5.1 case), and the QUICK weights once
-// per call (they depend on the grid only).
+// sweeps: 2.7 sweeps per solve on the §5.1 case); the QUICK weights and the
+// conductances are built once per run (MomentumPredictor, below).
 #include <memory>
 
 #include "bouncekit/cfd/boundary.hpp"
