@@ -14,6 +14,7 @@ add_library(bouncekit_cfd
   src/particles.cpp
   src/collision.cpp
   src/simple.cpp
+  src/anderson.cpp
   src/steady.cpp
   src/probe.cpp
   src/moving_frame.cpp

@@ -57,6 +57,7 @@ bouncekit_test(unit.cfd_pressure SOURCE unit/test_cfd_pressure.cpp LABELS unit L
 bouncekit_test(unit.volume_fraction SOURCE unit/test_volume_fraction.cpp LABELS unit
                LIBS bouncekit_cfd bouncekit_core GSL::gsl)
 bouncekit_test(unit.cfd_cavity SOURCE unit/test_cfd_cavity.cpp LABELS unit LIBS bouncekit_verify bouncekit_cfd bouncekit_core TIMEOUT 120)
+bouncekit_test(unit.cfd_anderson SOURCE unit/test_cfd_anderson.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_particles SOURCE unit/test_cfd_particles.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_run_observer SOURCE unit/test_cfd_run_observer.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_prescribed_stop SOURCE unit/test_cfd_prescribed_stop.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)

@@ -145,6 +145,7 @@ CfdCase load_case(const std::filesystem::path& file) {
     ss.tol_velocity = s->real("tol_velocity", 1e-300, 1.0, ss.tol_velocity);
     ss.simplec = s->boolean("simplec", ss.simplec);
     ss.viscous_pressure = s->boolean("viscous_pressure", ss.viscous_pressure);
+    ss.anderson = int(s->integer("anderson", 0, 20, ss.anderson));
     ss.momentum.theta = s->real("theta", 0.5, 1.0, ss.momentum.theta);  // 1: backward Euler (steady runs)
     c.u_ref = s->real("u_ref", 1e-300, 1e30, u_bc > 0 ? u_bc : 1.0);
     s->reject_unknown_keys();
@@ -162,6 +163,7 @@ CfdCase load_case(const std::filesystem::path& file) {
   P.emplace_back("simple.u_ref", exact(c.u_ref));
   P.emplace_back("simple.simplec", c.simple.simplec ? "true" : "false");
   P.emplace_back("simple.viscous_pressure", c.simple.viscous_pressure ? "true" : "false");
+  if (c.simple.anderson > 0) P.emplace_back("simple.anderson", std::to_string(c.simple.anderson));
   P.emplace_back("simple.theta", exact(c.simple.momentum.theta));
 
   if (auto o = root.optional_table("output")) {

@@ -619,6 +619,23 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
   refresh_cell_fraction(g);
 }
 
+void ParticleSystem::force_faces(const Grid& g, std::vector<std::size_t>& fx, std::vector<std::size_t>& fy) const {
+  fx.clear();
+  fy.clear();
+  const std::size_t ni = std::size_t(g.nx()) + 1, nif = std::size_t(g.nx());
+  for (const Cover& c : cover_) {
+    for (const Entry& e : c.u) {
+      fx.push_back(std::size_t(e.j) * ni + std::size_t(e.i));
+      if (bc_.periodic1() && e.i == 0) fx.push_back(std::size_t(e.j) * ni + nif);
+    }
+    for (const Entry& e : c.v) fy.push_back(std::size_t(e.j) * nif + std::size_t(e.i));
+  }
+  for (auto* v : {&fx, &fy}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+}
+
 bool ParticleSystem::tight_iteration() const {
   for (const Contact& c : contacts_)
     if ((c.active && c.jump) || c.settle > 0) return true;

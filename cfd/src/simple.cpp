@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "bouncekit/cfd/anderson.hpp"
 #include "bouncekit/error.hpp"
 #include "bouncekit/format.hpp"
 
@@ -130,6 +131,12 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
   rep.seconds_momentum += since(t0);
   particles_.begin_step(dt);
   const int max_outer = particles_.tight_iteration() ? 10 * set_.max_outer : set_.max_outer;
+  std::optional<AndersonMixer> mixer;
+  if (set_.anderson > 0) {
+    std::vector<std::size_t> fx, fy;
+    particles_.force_faces(grid_, fx, fy);
+    mixer.emplace(set_.anderson, u_ref_, mat_.rho_f, dt, std::move(fx), std::move(fy), s);
+  }
   for (int k = 1; k <= max_outer; ++k) {
     const XFaceField uk = s.u;
     const YFaceField vk = s.v;
@@ -160,6 +167,7 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
       rep.converged = true;
       break;
     }
+    if (mixer && k < max_outer) mixer->mix(s);
   }
   rep.continuity = continuity_residual(grid_, s.u, s.v, u_ref_);
   rep.max_du = std::max(max_abs_diff(s.u, u0), max_abs_diff(s.v, v0));

@@ -9,7 +9,8 @@
 //    to pi R^2 at second order (the volume fractions are exact).
 // 4. A sedimenting disc in a closed box, integrated: the rigidity force stays
 //    zero-sum (eq 3.8 over a whole run, relative to the buoyant weight), the
-//    particle falls, and x stays on the symmetry line.
+//    particle falls, and x stays on the symmetry line; Anderson acceleration
+//    of the outer iterations reaches the same disc in fewer of them.
 // 5. A case file with a particle, run, checkpointed and resumed: bit-identical
 //    to the uninterrupted run (F* and the particle state are checkpointed).
 // 6. A body leaving through an open side is a named numerical error.
@@ -155,7 +156,7 @@ struct Sediment {
 
 // A disc (rho_P = 1.5) released in a closed 1 x 2 box, mu = 0.1, g = -10:
 // Re ~ 1; 40 steps.
-Sediment sediment(RigiditySettings::Rim rim, int max_outer) {
+Sediment sediment(RigiditySettings::Rim rim, int max_outer, int anderson = 0) {
   const Grid g(make_axis(0.0, {{1.0, 32, 1.0}}), make_axis(0.0, {{2.0, 64, 1.0}}), Geometry::planar);
   Material m(g, 1.0, 0.1);
   m.gravity2 = -10.0;
@@ -164,6 +165,7 @@ Sediment sediment(RigiditySettings::Rim rim, int max_outer) {
   set.max_outer = max_outer;
   set.rigidity.relaxation = 1.0;
   set.rigidity.rim = rim;
+  set.anderson = anderson;
   SimpleSolver solver(g, Boundary::cavity(0.0), m, set, 0.1, {disc(0.5, 1.4, 0.125, 1.5)});
   FlowState s(g);
   const double weight = (1.5 - 1.0) * std::numbers::pi * 0.125 * 0.125 * 10.0;
@@ -182,7 +184,7 @@ Sediment sediment(RigiditySettings::Rim rim, int max_outer) {
   r.y = p.c2;
   r.outer_per_step = outer / 40;
   BOOST_TEST_MESSAGE("sedimenting disc (" << (rim == RigiditySettings::Rim::rigid ? "rigid" : "blended")
-                     << " rim, max_outer " << max_outer << "): v = " << r.v << ", y = " << r.y
+                     << " rim, max_outer " << max_outer << ", anderson " << anderson << "): v = " << r.v << ", y = " << r.y
                      << ", max |sum F| / weight = " << r.worst_hold << ", max |x - 0.5| = " << r.worst_x
                      << ", unconverged steps " << r.unconverged << ", outer iterations per step " << r.outer_per_step);
   return r;
@@ -213,6 +215,17 @@ BOOST_AUTO_TEST_CASE(sedimenting_disc_keeps_eq_3_8_and_symmetry) {
   // (measured); 1e-5 relative leaves room for round-off in the sweeps.
   const Sediment tight = sediment(RigiditySettings::Rim::blended, 400);
   BOOST_TEST(std::abs(fast.v - tight.v) < 1e-5 * std::abs(tight.v));
+  // Anderson acceleration (depth 3, anderson.hpp) of the same iteration: 2 of
+  // 40 steps stop at 400 iterations against the plain iteration's 33, and the
+  // steps take 112 iterations against 377 (measured); the bounds, a quarter
+  // and a half of the plain counts, leave room. Mixing keeps eq 3.8 (the
+  // weights sum to 1) to round-off, measured 4.7e-13 of the weight, and
+  // reaches the same fixed point.
+  const Sediment mixed = sediment(RigiditySettings::Rim::blended, 400, 3);
+  BOOST_TEST(4 * mixed.unconverged < tight.unconverged);
+  BOOST_TEST(mixed.outer_per_step < tight.outer_per_step / 2);
+  BOOST_TEST(mixed.worst_hold < 1e-10);
+  BOOST_TEST(std::abs(mixed.v - tight.v) < 1e-5 * std::abs(tight.v));
 }
 
 BOOST_AUTO_TEST_CASE(resume_with_a_particle_is_bit_identical) {

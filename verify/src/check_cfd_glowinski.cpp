@@ -20,6 +20,8 @@
 //     is about the width of its plotted symbols);
 //   - h_min = 2.6% d (Fig. 7): the contact starts earlier (checked), the
 //     motion after it is almost unchanged (reported).
+//   - the kiss with Anderson-accelerated outer iterations (anderson = 3, to
+//     0.3 s): its pair speed and N at t = 0.25 s beside the base's (reported).
 // Measured (quick, 60 s on a shared core): Re_max 493.5 (+5.0%: the trailing
 // disc's drafting peak, 19.74 cm/s at t = 0.167 s; the leading disc's largest
 // is Re 466 at t = 0.276 s, during the kiss), impact St 17.7, caught at 1.0056
@@ -47,6 +49,15 @@
 // The blended rim's Brinkman term implicit in the predictor (tried, not kept:
 // particles.hpp) gives a faster kiss that slows with more iterations: 28.2 / 26.7 /
 // 25.8 cm/s, N 4.0 / 3.0 / 2.8 at 8 / 20 / 40.
+// Anderson acceleration of the outer iterations (SimpleSettings::anderson,
+// 2026-12-17) converges the kiss: at t = 0.25 s 20.03 / 20.09 cm/s and N 1.65
+// / 1.66 with depth 3 at 8 / 20 iterations, 20.067 / 20.063 with depth 5 at
+// 20 / 40. So the plain kiss is 5.6% slow and its N 13% low at 8 iterations,
+// and the converged pair falls faster than the drafting peak: run to 0.6 s
+// with depth 3, Re_max is 514 (the kiss, t = 0.31 s) and the contact ends at 0.504 s
+// (0.436 plain; 0.377 and 0.396 plain with 9 and 12 iterations: the kiss's
+// end is not converged either). That run later diverged in a side-wall
+// contact on the 0.04 cm cells (t = 0.517 s), so the base run stays plain.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -57,6 +68,15 @@
 #include "pair_run.hpp"
 
 namespace bouncekit::verify {
+
+namespace {
+// The last sample at or before t.
+std::size_t kiss_sample(const PairRun& r, double t) {
+  std::size_t n = 0;
+  while (n + 1 < r.t.size() && r.t[n + 1] <= t) ++n;
+  return n;
+}
+}  // namespace
 
 CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
   namespace fs = std::filesystem;
@@ -77,6 +97,10 @@ CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
                             base / "mesh"));
     runs.push_back(
         run_pair(name, "h_min 2.6% d", {{{"\nh_min = 2.5e-5\n", "\nh_min = 0.0065\n"}}, 0.7}, base / "rough"));
+    // The kiss with its outer iterations converged (SimpleSettings::anderson), to 0.3 s: the
+    // tumbling after it is chaotic and met a side wall on the coarse cells (see the header).
+    runs.push_back(run_pair(name, "Anderson 3", {{{"\nmax_outer = 8\n", "\nmax_outer = 8\nanderson = 3\n"}}, 0.3},
+                            base / "anderson"));
   }
   const PairRun& r = runs.front();
   CheckResult res;
@@ -122,6 +146,15 @@ CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
     for (const PairRun* q : {&r, &dt, &mesh})
       res.items.push_back({"Re_max before the contact, " + q->label, re_max(*q, q->t_c), kReRef, NAN, Compare::report,
                            "the grid and step dependence of Re_max"});
+    // The kiss at t = 0.25 s: plain SIMPLE's 8 outer iterations per step against Anderson's.
+    const PairRun& aa = runs[4];
+    for (const PairRun* q : {&r, &aa}) {
+      const std::size_t n = kiss_sample(*q, 0.25);
+      res.items.push_back({"the kiss at t = 0.25 s, pair speed [cm/s], " + q->label, std::abs(q->v2[n]), NAN, NAN,
+                           Compare::report, "the outer iterations' convergence during a contact"});
+      res.items.push_back({"the kiss at t = 0.25 s, N / buoyant weight, " + q->label, q->N[n] / q->weight, NAN, NAN,
+                           Compare::report, "the paper's Fig. 8"});
+    }
   }
   if (!ctx.report_dir.empty()) {
     std::vector<const PairRun*> rs;

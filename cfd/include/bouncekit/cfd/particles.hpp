@@ -135,7 +135,10 @@ struct RigiditySettings {
   // alpha_p 0.5 or 1, SIMPLEC and 20 ADI sweeps change the 60th by < 0.5%,
   // alpha_u 0.95 by +21% (measured 2026-12-17). It matters in a sustained
   // contact: in the DKT kiss N moves by +7% and +5% from 8 to 20 to 40
-  // iterations per step (dkt-glowinski.toml).
+  // iterations per step (dkt-glowinski.toml). Anderson acceleration of the
+  // outer iterations (SimpleSettings::anderson) converges it: with depth 3
+  // the kiss's pair speed at 8 iterations is within 0.2% of its converged
+  // value, where plain SIMPLE is 5.6% short (measured 2026-12-17).
   // Tried and rejected (2026-12-17, branch experiment/implicit-rim): the
   // Brinkman force implicit in the predictor, r a_P (u_P - u*) / dV with
   // r = s phi / (1 - phi), its net moved to the interior faces for eq 3.8.
@@ -199,6 +202,9 @@ class ParticleSystem {
   // mass residual 353 U_ref after the jump step with 20 outer iterations and
   // the sphere kicked up by 26% the step after; 0.85 with 200, a smooth decay.
   bool tight_iteration() const;
+  // The flat indices of fx and fy that rigidify() may change within a step:
+  // the covers' faces, with their periodic images (AndersonMixer).
+  void force_faces(const Grid& g, std::vector<std::size_t>& fx, std::vector<std::size_t>& fy) const;
   // The step to retry with after an overshoot of a step of length dt.
   double retry_time_step(double dt) const { return overshoot_ * dt; }
 

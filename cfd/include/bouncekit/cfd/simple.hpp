@@ -46,6 +46,23 @@ struct SimpleSettings {
   // Meant with simplec = true and alpha_u = 1 (tau = dt then, the smooth
   // modes' exact response).
   bool viscous_pressure = false;
+  // Anderson acceleration of the outer iterations (anderson.hpp): its depth
+  // m, 0 = plain SIMPLE. It is for the blended rim's slow outer mode
+  // (RigiditySettings::rim_resistance), which leaves a sustained contact
+  // unconverged. Measured (2026-12-17), the DKT kiss of dkt-glowinski.toml at
+  // t = 0.25 s, the pair's speed with 8 / 20 / 40 iterations per step: plain
+  // 18.94 / 19.51 / 19.92 cm/s, m = 3 20.03 / 20.09, m = 5 20.24 / 20.067 /
+  // 20.063 (N 1.45 / 1.55 / 1.62 buoyant weights plain, 1.65 / 1.66 m = 3);
+  // Re_max before the contact is 493.0 either way. A sedimenting disc meets
+  // the 1e-6 tolerances in 112 iterations per step instead of 377
+  // (unit.cfd_particles). An iteration costs 15-25% more on that case's 41k
+  // cells (the history's memory traffic). Not the default: the validated
+  // cases were measured without it, and in the DKT case with m = 3 the
+  // tumbling pair later met the side wall, on 0.04 cm cells (d/h 6), and the
+  // outer iterations diverged there (t = 0.517 s), with or without the mixing
+  // in the wall contact's own steps; the plain runs' side-wall contacts
+  // (three runs, at 8, 9 and 12 iterations per step) did not diverge.
+  int anderson = 0;
   RigiditySettings rigidity;  // the DLM force iteration (runs with particles)
   CollisionSettings collision;  // §4 (collision.hpp): off unless the case has [collision]
   void validate() const;      // InputError on out-of-range values
