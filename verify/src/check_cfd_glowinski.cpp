@@ -58,6 +58,11 @@
 // (0.436 plain; 0.377 and 0.396 plain with 9 and 12 iterations: the kiss's
 // end is not converged either). That run later diverged in a side-wall
 // contact on the 0.04 cm cells (t = 0.517 s), so the base run stays plain.
+// Measured (--full, 2026-12-17, 917 s on a slow hour, the Anderson run 61.5
+// s of it): Re_max before the contact 493.14 / 492.03 / 496.80 (base / dt
+// 0.0005 / h 0.0066), v2 before it within 0.38% / 2.2%; at t = 0.25 s (the
+// last sample before) the base pair falls at 18.92 cm/s with N 1.45 buoyant
+// weights, the Anderson run at 20.01 cm/s with N 1.64.
 #include <algorithm>
 #include <cmath>
 #include <string>
