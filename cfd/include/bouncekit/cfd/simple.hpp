@@ -55,8 +55,8 @@ struct SimpleSettings {
   // 20.063 (N 1.45 / 1.55 / 1.62 buoyant weights plain, 1.65 / 1.66 m = 3);
   // Re_max before the contact is 493.0 either way. A sedimenting disc meets
   // the 1e-6 tolerances in 112 iterations per step instead of 377
-  // (unit.cfd_particles). An iteration costs 15-25% more on that case's 41k
-  // cells (the history's memory traffic). Not the default: the validated
+  // (unit.cfd_particles). An iteration costs 8-29% more on the DKT case's
+  // 41k cells (six alternating bench-cfd pairs; the history's memory traffic). Not the default: the validated
   // cases were measured without it, and in the DKT case with m = 3 the
   // tumbling pair later met the side wall, on 0.04 cm cells (d/h 6), and the
   // outer iterations diverged there (t = 0.517 s), with or without the mixing
