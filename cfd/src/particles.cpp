@@ -485,17 +485,30 @@ void ParticleSystem::carry_force(const Grid& g, FlowState& s) const {
       // The next step is in contact, without the film force: take it out of F*.
       add_axial_force(g, c, p_[k].spec.density, -lub_force_[k], fx);
     }
-    // In contact the carried force includes the contact force: it stays (the
-    // next step's iterations balance it again).
-    if (p_[k].spec.motion != Motion::free || in_any_contact(int(k))) continue;
-    // F = rho_P phi g on the cover; fit g like a velocity and subtract the rigid part.
+    if (p_[k].spec.motion != Motion::free) continue;
+    // F = rho_P phi g on the cover; fit g like a velocity and subtract the rigid
+    // part: the faces the body has left took their force with them, so F*
+    // has a net force and torque.
     XFaceField gx(g);
     YFaceField gy(g);
     const double rp = p_[k].spec.density;
     for (const Entry& e : c.u) gx(e.i, e.j) = fx(e.i, e.j) / (rp * e.phi);
     for (const Entry& e : c.v) gy(e.i, e.j) = fy(e.i, e.j) / (rp * e.phi);
-    double G1 = 0, G2 = 0, GW = 0;
-    rigid_fit(gx, gy, k, G1, G2, GW);
+    // The fit's moments r are F*'s net force / rho_P and torque / rho_P.
+    Eigen::Matrix3d A;
+    Eigen::Vector3d r;
+    moments(k, [&](std::size_t, const Entry& e) { return gx(e.i, e.j); },
+            [&](std::size_t, const Entry& e) { return gy(e.i, e.j); }, nullptr, A, r);
+    // In contact F* keeps its net force along the contact normals, the contact
+    // force (the next step's iterations balance it again), and loses the rest:
+    // a frictionless contact has no tangential force and no torque (eqs 4.4-4.5,
+    // 4.13-4.14), and the iterations' zero-sum increments would never remove
+    // them. Measured (DKT, a disc sliding into a side wall on 0.04 cm cells):
+    // 200 dyn cm kept through the contact spun the disc from 25 to 488 rad/s.
+    const Eigen::Vector2d keep = normal_part(k, r.head<2>());
+    r.head<2>() -= keep;
+    const Eigen::Vector3d G = A.ldlt().solve(r);
+    const double G1 = G[0], G2 = G[1], GW = G[2];
     for (const Entry& e : c.u) fx(e.i, e.j) -= rp * e.phi * (G1 - GW * e.d2);
     for (const Entry& e : c.v) fy(e.i, e.j) -= rp * e.phi * (G2 + GW * e.d1);
   }
@@ -634,6 +647,21 @@ void ParticleSystem::force_faces(const Grid& g, std::vector<std::size_t>& fx, st
     std::sort(v->begin(), v->end());
     v->erase(std::unique(v->begin(), v->end()), v->end());
   }
+}
+
+Eigen::Vector2d ParticleSystem::normal_part(std::size_t k, const Eigen::Vector2d& G) const {
+  // The span of the normals of particle k's active contacts: none, one line, or the plane.
+  Eigen::Vector2d n1 = Eigen::Vector2d::Zero();
+  for (const Contact& c : contacts_) {
+    if (!c.active || (c.a != int(k) && c.b != int(k))) continue;
+    const Eigen::Vector2d n(c.n1, c.n2);
+    if (n1.isZero()) {
+      n1 = n;
+    } else if (std::abs(n1[0] * n[1] - n1[1] * n[0]) > 1e-12) {
+      return G;  // two independent normals span the plane
+    }
+  }
+  return n1.dot(G) * n1;
 }
 
 bool ParticleSystem::tight_iteration() const {

@@ -422,6 +422,80 @@ timeseries = 1
   for (const auto& r : ts.rows) BOOST_TEST(std::stod(r[gap]) >= 1e-3 - 1e-5);
 }
 
+// A frictionless wall contact exerts a normal force through the centre, so
+// the rigidity force's net tangential force and torque stay zero while a disc
+// rolls along a wall in contact: this one is thrown at the east wall, leaves
+// it, lands on the bottom and rolls there. The faces the disc leaves take
+// their force with them: without removing that from the carried F*, the net
+// torque was 200 dyn cm in the DKT case (25 -> 488 rad/s in two steps), and
+// here 0.61 weight x R with 1.1% of the weight along the wall (measured).
+BOOST_AUTO_TEST_CASE(a_disc_rolling_in_wall_contact_feels_no_torque_from_it) {
+  test::TempDir dir;
+  const std::string text = R"(units = "CGS"
+[grid]
+geometry = "planar"
+[grid.x]
+segments = [{length = 1.0, cells = 16}]
+[grid.y]
+segments = [{length = 2.0, cells = 32}]
+[fluid]
+density = 1.0
+viscosity = 0.05
+[boundary.west]
+kind = "wall"
+[boundary.east]
+kind = "wall"
+[boundary.south]
+kind = "wall"
+[boundary.north]
+kind = "wall"
+[time]
+dt = 0.005
+t_end = 0.3
+[gravity]
+y = -1000.0
+[[particle]]
+radius = 0.2
+density = 2.0
+x = 0.7985
+y = 1.4
+u = 1.0
+[collision]
+h_min = 1e-3
+e_dc = 0.0
+[simple]
+max_outer = 20
+)";
+  test::write_text(dir / "case.toml", text);
+  RunOptions o;
+  o.quiet = true;
+  o.out = dir / "run";
+  const double weight = (2.0 - 1.0) * std::numbers::pi * 0.04 * 1000.0;
+  double worst_tangential = 0, worst_torque = 0, path = 0, x_last = NAN;
+  int in_contact = 0;
+  o.on_step = [&](const StepView& s) {
+    const ParticleState& p = s.particles[0];
+    if (!(p.contact_force > 0)) return;
+    ++in_contact;
+    if (!std::isnan(x_last)) path += std::abs(p.c1 - x_last);
+    x_last = p.c1;
+    // The tangent is axis 1 on the bottom wall (the disc's centre at R + h_min), axis 2 on the east wall.
+    const bool bottom = p.c2 < 0.2 + 2e-3;
+    worst_tangential = std::max(worst_tangential, std::abs(bottom ? p.hold1 : p.hold2) / weight);
+    worst_torque = std::max(worst_torque, std::abs(p.hold_torque) / (weight * 0.2));
+  };
+  BOOST_REQUIRE_NO_THROW(run_case(load_case(dir / "case.toml"), o));
+  BOOST_TEST_MESSAGE("rolling disc: " << in_contact << " steps in contact, rolled " << path
+                     << " cm, max |tangential| / weight " << worst_tangential << ", max |torque| / (weight R) "
+                     << worst_torque);
+  // It rolls in contact over more than a cell (0.0625), so faces leave its cover.
+  BOOST_TEST(in_contact > 10);
+  BOOST_TEST(path > 0.0625);
+  // Round-off of sums over ~150 faces of forces of order the weight: 1e-10.
+  BOOST_TEST(worst_tangential < 1e-10);
+  BOOST_TEST(worst_torque < 1e-10);
+}
+
 // [collision] drain_wall_layer: false is a physics change (both hashes), the
 // default leaves the hashes of existing case files as they were.
 BOOST_AUTO_TEST_CASE(drain_wall_layer_is_in_the_hashes) {

@@ -133,12 +133,14 @@ const std::vector<Check>& all_checks() {
        check_cfd_legendre_beta},
       {"cfd-dkt-glowinski", "Two discs drafting, kissing and tumbling on a moving domain: Re_max 470, impact St 18, the contact (§4, §5.2, Figs. 4-8)",
        check_cfd_dkt_glowinski,
-       "Re_max is 493.5 against the paper's 470 (+5.0%, the tolerance 5%): the trailing disc's drafting peak "
-       "19.74 cm/s just before the kiss (the leading disc's peak is Re 466). It does not move with the grid or the "
-       "step (--full, measured: 492.4 at dt 0.0005, 497.0 at h 0.0066 before the contact), and the solver is +2% on "
+       "Re_max is 493.1 against the paper's 470 (+4.9%, inside the 5% tolerance by a hair): the trailing disc's "
+       "drafting peak just before the kiss (the leading disc's peak is Re 481). It does not move with the grid or the "
+       "step (--full, measured: 492.0 at dt 0.0005, 496.8 at h 0.0066 before the contact), and the solver is +2% on "
        "Uhlmann's peak in cfd-dkt-uhlmann; the two references differ by 2.6%. The impact St (17.7 against ~18), "
-       "the contact and --full's mesh, step and roughness items pass. The kiss itself is not converged in the "
-       "outer iterations: N at t = 0.25 s is 1.45 / 1.55 / 1.62 buoyant weights with 8 / 20 / 40 per step."},
+       "the contact and --full's mesh, step and roughness items pass. The kiss is not converged in the outer "
+       "iterations (N at t = 0.25 s is 1.45 / 1.55 / 1.62 buoyant weights with 8 / 20 / 40 per step); converged "
+       "with Anderson acceleration the joined pair falls faster than the drafting peak (Re 514), so the run's "
+       "largest velocity is not yet known."},
       {"cfd-vortex-eames-dalziel", "Sphere at constant speed stopping at a wall, Re 850: the contact, the secondary vortex ring, the primary ring along the wall (§5.4, Fig. 24)",
        check_cfd_vortex_eames_dalziel},
       {"cfd-vortex-falling", "Sphere falling under gravity onto a wall, Re 865, e_dc 0, 0.5, 1: Re at the contact, the jump, the rebound, the secondary vortex ring (§5.4, Figs. 25-26)",

@@ -22,11 +22,14 @@
 //     motion after it is almost unchanged (reported).
 //   - the kiss with Anderson-accelerated outer iterations (anderson = 3, to
 //     0.3 s): its pair speed and N at t = 0.25 s beside the base's (reported).
-// Measured (quick, 60 s on a shared core): Re_max 493.5 (+5.0%: the trailing
-// disc's drafting peak, 19.74 cm/s at t = 0.167 s; the leading disc's largest
-// is Re 466 at t = 0.276 s, during the kiss), impact St 17.7, caught at 1.0056
-// h_min, contact from t = 0.175 s to 0.436 s, N_max 16 buoyant weights. The
-// check is open (check.cpp) while Re_max misses by that hair.
+// Measured (quick, 2026-12-17, after the carried force in contact lost its
+// torque, collision tests): Re_max 493.14 (+4.9%: the trailing disc's
+// drafting peak just before the kiss; the leading disc's largest is Re 481,
+// during the kiss), impact St 17.7, caught at 1.0059 h_min, contact from
+// t = 0.175 s to 0.393 s, N_max 16.4 buoyant weights. Before that fix the
+// whole run's Re_max was 493.5, from the kiss, and the contact ended at
+// 0.436 s. The check stays open (check.cpp): it passes by a hair, and the
+// converged kiss (Anderson, below) falls faster than the drafting peak.
 // Measured (--full, 453 s): before the contact v2 changes by 0.39% with dt
 // 0.0005 and by 2.3% with h 0.0066, and Re_max before it is 492.4 and 497.0
 // (the base 493.5): it is converged, 5-6% above the paper's 470. Nor is it

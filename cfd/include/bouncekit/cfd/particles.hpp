@@ -270,6 +270,8 @@ class ParticleSystem {
   std::vector<Approach> approaches() const;
   bool in_contact(int a, int b) const;  // a with body b (a wall when b < 0)
   bool in_any_contact(int k) const;
+  // The part of G (a net force or acceleration) along the normals of particle k's active contacts.
+  Eigen::Vector2d normal_part(std::size_t k, const Eigen::Vector2d& G) const;
   void drain_films(const Grid& g);
   void refresh_cell_fraction(const Grid& g);
   // Eq 3.7's fit of the face values a(i, j) (x-faces), b(i, j) (y-faces), divided by `scale` face-wise if given.
