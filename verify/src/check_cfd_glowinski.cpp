@@ -60,7 +60,10 @@
 // with depth 3, Re_max is 514 (the kiss, t = 0.31 s) and the contact ends at 0.504 s
 // (0.436 plain; 0.377 and 0.396 plain with 9 and 12 iterations: the kiss's
 // end is not converged either). That run later diverged in a side-wall
-// contact on the 0.04 cm cells (t = 0.517 s), so the base run stays plain.
+// contact on the 0.04 cm cells (t = 0.517 s), from a defect since fixed (the
+// force carried in contact kept a torque: collision tests); after the fix it
+// runs to 0.6 s, Re_max 514.4 at t = 0.318 s, the kiss ending at 0.409 s. The
+// base run stays plain until its recorded values are re-measured with it.
 // Measured (--full, 2026-12-17, 917 s on a slow hour, the Anderson run 61.5
 // s of it): Re_max before the contact 493.14 / 492.03 / 496.80 (base / dt
 // 0.0005 / h 0.0066), v2 before it within 0.38% / 2.2%; at t = 0.25 s (the

@@ -56,12 +56,11 @@ struct SimpleSettings {
   // Re_max before the contact is 493.0 either way. A sedimenting disc meets
   // the 1e-6 tolerances in 112 iterations per step instead of 377
   // (unit.cfd_particles). An iteration costs 8-29% more on the DKT case's
-  // 41k cells (six alternating bench-cfd pairs; the history's memory traffic). Not the default: the validated
-  // cases were measured without it, and in the DKT case with m = 3 the
-  // tumbling pair later met the side wall, on 0.04 cm cells (d/h 6), and the
-  // outer iterations diverged there (t = 0.517 s), with or without the mixing
-  // in the wall contact's own steps; the plain runs' side-wall contacts
-  // (three runs, at 8, 9 and 12 iterations per step) did not diverge.
+  // 41k cells (six alternating bench-cfd pairs; the history's memory traffic).
+  // Not the default: the validated cases were measured without it. With it
+  // the DKT case runs to 0.6 s (Re_max 514 in the kiss, the kiss ending at
+  // 0.409 s); it had diverged in a side-wall contact until the carried force
+  // in contact lost its spurious torque (ParticleSystem::carry_force).
   int anderson = 0;
   RigiditySettings rigidity;  // the DLM force iteration (runs with particles)
   CollisionSettings collision;  // §4 (collision.hpp): off unless the case has [collision]
