@@ -632,16 +632,17 @@ void ParticleSystem::end_step(const Grid& g, const Material& m, const FlowState&
   refresh_cell_fraction(g);
 }
 
-void ParticleSystem::force_faces(const Grid& g, std::vector<std::size_t>& fx, std::vector<std::size_t>& fy) const {
+void ParticleSystem::force_faces(const FlowState& s, std::vector<std::size_t>& fx, std::vector<std::size_t>& fy) const {
+  const XFaceField& xf = s.fx;
+  const YFaceField& yf = s.fy;
   fx.clear();
   fy.clear();
-  const std::size_t ni = std::size_t(g.nx()) + 1, nif = std::size_t(g.nx());
   for (const Cover& c : cover_) {
     for (const Entry& e : c.u) {
-      fx.push_back(std::size_t(e.j) * ni + std::size_t(e.i));
-      if (bc_.periodic1() && e.i == 0) fx.push_back(std::size_t(e.j) * ni + nif);
+      fx.push_back(xf.index(e.i, e.j));
+      if (bc_.periodic1() && e.i == 0) fx.push_back(xf.index(xf.ni() - 1, e.j));
     }
-    for (const Entry& e : c.v) fy.push_back(std::size_t(e.j) * nif + std::size_t(e.i));
+    for (const Entry& e : c.v) fy.push_back(yf.index(e.i, e.j));
   }
   for (auto* v : {&fx, &fy}) {
     std::sort(v->begin(), v->end());

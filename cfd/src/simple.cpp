@@ -134,7 +134,7 @@ StepReport SimpleSolver::step(FlowState& s, double dt) {
   std::optional<AndersonMixer> mixer;
   if (set_.anderson > 0) {
     std::vector<std::size_t> fx, fy;
-    particles_.force_faces(grid_, fx, fy);
+    particles_.force_faces(s, fx, fy);
     mixer.emplace(set_.anderson, u_ref_, mat_.rho_f, dt, std::move(fx), std::move(fy), s);
   }
   for (int k = 1; k <= max_outer; ++k) {

@@ -33,6 +33,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <string>
 #include <unistd.h>
 
 #include "bouncekit/cfd/case.hpp"
@@ -50,6 +51,14 @@ Eigen::Matrix3d inv_mass(double M) {
   Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
   k(0, 0) = k(1, 1) = 1 / M;
   return k;
+}
+// A planar 1 x height box with walls on every side, 16 cells across, mu 0.05:
+// the case text up to [time], for the tests' own parameters to follow.
+std::string closed_box(double height, int ny) {
+  return "units = \"CGS\"\n[grid]\ngeometry = \"planar\"\n[grid.x]\nsegments = [{length = 1.0, cells = 16}]\n"
+         "[grid.y]\nsegments = [{length = " + std::to_string(height) + ", cells = " + std::to_string(ny) +
+         "}]\n[fluid]\ndensity = 1.0\nviscosity = 0.05\n[boundary.west]\nkind = \"wall\"\n[boundary.east]\n"
+         "kind = \"wall\"\n[boundary.south]\nkind = \"wall\"\n[boundary.north]\nkind = \"wall\"\n";
 }
 }  // namespace
 
@@ -370,25 +379,7 @@ BOOST_AUTO_TEST_CASE(a_step_past_a_wall_is_redone_not_an_exit) {
   // rest, inside the lower half of the window where contact_time_step does
   // not cut dt (as a disc just released from a contact, Uhlmann --full), and
   // g' dt^2 / 2 = 0.025 takes it far past the wall in one step of 0.01.
-  const std::string text = R"(units = "CGS"
-[grid]
-geometry = "planar"
-[grid.x]
-segments = [{length = 1.0, cells = 16}]
-[grid.y]
-segments = [{length = 1.0, cells = 16}]
-[fluid]
-density = 1.0
-viscosity = 0.05
-[boundary.west]
-kind = "wall"
-[boundary.east]
-kind = "wall"
-[boundary.south]
-kind = "wall"
-[boundary.north]
-kind = "wall"
-[time]
+  const std::string text = closed_box(1.0, 16) + R"([time]
 dt = 0.01
 t_end = 0.03
 [gravity]
@@ -431,25 +422,7 @@ timeseries = 1
 // here 0.61 weight x R with 1.1% of the weight along the wall (measured).
 BOOST_AUTO_TEST_CASE(a_disc_rolling_in_wall_contact_feels_no_torque_from_it) {
   test::TempDir dir;
-  const std::string text = R"(units = "CGS"
-[grid]
-geometry = "planar"
-[grid.x]
-segments = [{length = 1.0, cells = 16}]
-[grid.y]
-segments = [{length = 2.0, cells = 32}]
-[fluid]
-density = 1.0
-viscosity = 0.05
-[boundary.west]
-kind = "wall"
-[boundary.east]
-kind = "wall"
-[boundary.south]
-kind = "wall"
-[boundary.north]
-kind = "wall"
-[time]
+  const std::string text = closed_box(2.0, 32) + R"([time]
 dt = 0.005
 t_end = 0.3
 [gravity]

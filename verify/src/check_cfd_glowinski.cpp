@@ -66,9 +66,10 @@
 // base run stays plain until its recorded values are re-measured with it.
 // Measured (--full, 2026-12-17, 917 s on a slow hour, the Anderson run 61.5
 // s of it): Re_max before the contact 493.14 / 492.03 / 496.80 (base / dt
-// 0.0005 / h 0.0066), v2 before it within 0.38% / 2.2%; at t = 0.25 s (the
-// last sample before) the base pair falls at 18.92 cm/s with N 1.45 buoyant
-// weights, the Anderson run at 20.01 cm/s with N 1.64.
+// 0.0005 / h 0.0066), v2 before it within 0.38% / 2.2%; at the last sample
+// before t = 0.25 s the base pair fell at 18.92 cm/s with N 1.45 buoyant
+// weights, the Anderson run at 20.01 cm/s with N 1.64 (the items now
+// interpolate to 0.25 s: 18.94 / 20.03 cm/s in the runs to 0.25 s).
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -79,15 +80,6 @@
 #include "pair_run.hpp"
 
 namespace bouncekit::verify {
-
-namespace {
-// The last sample at or before t.
-std::size_t kiss_sample(const PairRun& r, double t) {
-  std::size_t n = 0;
-  while (n + 1 < r.t.size() && r.t[n + 1] <= t) ++n;
-  return n;
-}
-}  // namespace
 
 CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
   namespace fs = std::filesystem;
@@ -109,7 +101,7 @@ CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
     runs.push_back(
         run_pair(name, "h_min 2.6% d", {{{"\nh_min = 2.5e-5\n", "\nh_min = 0.0065\n"}}, 0.7}, base / "rough"));
     // The kiss with its outer iterations converged (SimpleSettings::anderson), to 0.3 s: the
-    // tumbling after it is chaotic and met a side wall on the coarse cells (see the header).
+    // tumbling after it is chaotic (see the header).
     runs.push_back(run_pair(name, "Anderson 3", {{{"\nmax_outer = 8\n", "\nmax_outer = 8\nanderson = 3\n"}}, 0.3},
                             base / "anderson"));
   }
@@ -160,11 +152,12 @@ CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
     // The kiss at t = 0.25 s: plain SIMPLE's 8 outer iterations per step against Anderson's.
     const PairRun& aa = runs[4];
     for (const PairRun* q : {&r, &aa}) {
-      const std::size_t n = kiss_sample(*q, 0.25);
-      res.items.push_back({"the kiss at t = 0.25 s, pair speed [cm/s], " + q->label, std::abs(q->v2[n]), NAN, NAN,
-                           Compare::report, "the outer iterations' convergence during a contact"});
-      res.items.push_back({"the kiss at t = 0.25 s, N / buoyant weight, " + q->label, q->N[n] / q->weight, NAN, NAN,
-                           Compare::report, "the paper's Fig. 8"});
+      res.items.push_back({"the kiss at t = 0.25 s, pair speed [cm/s], " + q->label,
+                           std::abs(interpolate_linear(q->t, q->v2, 0.25)), NAN, NAN, Compare::report,
+                           "the outer iterations' convergence during a contact"});
+      res.items.push_back({"the kiss at t = 0.25 s, N / buoyant weight, " + q->label,
+                           interpolate_linear(q->t, q->N, 0.25) / q->weight, NAN, NAN, Compare::report,
+                           "the paper's Fig. 8"});
     }
   }
   if (!ctx.report_dir.empty()) {

@@ -106,8 +106,9 @@ class Field {
         v_(std::size_t(ni_) * nj_, value) {}
   int ni() const { return ni_; }
   int nj() const { return nj_; }
-  double& operator()(int i, int j) { return v_[std::size_t(j) * ni_ + i]; }
-  double operator()(int i, int j) const { return v_[std::size_t(j) * ni_ + i]; }
+  std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(ni_) + std::size_t(i); }  // into data()
+  double& operator()(int i, int j) { return v_[index(i, j)]; }
+  double operator()(int i, int j) const { return v_[index(i, j)]; }
   std::vector<double>& data() { return v_; }
   const std::vector<double>& data() const { return v_; }
 

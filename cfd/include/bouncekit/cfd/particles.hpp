@@ -203,8 +203,9 @@ class ParticleSystem {
   // the sphere kicked up by 26% the step after; 0.85 with 200, a smooth decay.
   bool tight_iteration() const;
   // The flat indices of fx and fy that rigidify() may change within a step:
-  // the covers' faces, with their periodic images (AndersonMixer).
-  void force_faces(const Grid& g, std::vector<std::size_t>& fx, std::vector<std::size_t>& fy) const;
+  // the covers' faces, with their periodic images, as indices into s.fx.data()
+  // and s.fy.data() (AndersonMixer).
+  void force_faces(const FlowState& s, std::vector<std::size_t>& fx, std::vector<std::size_t>& fy) const;
   // The step to retry with after an overshoot of a step of length dt.
   double retry_time_step(double dt) const { return overshoot_ * dt; }
 
