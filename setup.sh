@@ -8,6 +8,8 @@ packages=(
   cmake                # >= 3.25 (Debian 12 ships 3.25.1)
   git                  # version stamp in every output
   libeigen3-dev        # Eigen3: dense/sparse linear algebra (cfd/)
+  libfftw3-dev         # FFTW 3.3: the DCT of the separable p' solver (cfd/)
+  pkg-config           # finds FFTW
   libsundials-dev      # SUNDIALS 6.4: CVODE (reduced/); pulls in ~110 packages
   libgsl-dev           # GSL 2.7: splines, fits, root finding
   libboost-test-dev    # Boost.Test 1.74 (tests/)

@@ -10,7 +10,9 @@ add_library(bouncekit_cfd
   src/state.cpp
   src/boundary.cpp
   src/momentum.cpp
+  src/momentum_faces.cpp
   src/pressure.cpp
+  src/pressure_separable.cpp
   src/particles.cpp
   src/particle_cover.cpp
   src/rigidity.cpp
@@ -30,5 +32,8 @@ add_library(bouncekit_cfd
   src/run.cpp
   src/run_checkpoint.cpp)
 target_include_directories(bouncekit_cfd PUBLIC include)
-target_link_libraries(bouncekit_cfd PUBLIC bouncekit_core bouncekit_reduced PUBLIC Eigen3::Eigen PRIVATE bouncekit_warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # the separable p' solver's DCT (pressure_separable.cpp)
+target_link_libraries(bouncekit_cfd PUBLIC bouncekit_core bouncekit_reduced PUBLIC Eigen3::Eigen PRIVATE bouncekit_warnings
+                      PkgConfig::FFTW3)
 target_compile_definitions(bouncekit_cfd PRIVATE BOUNCEKIT_DATA_DIR="${CMAKE_SOURCE_DIR}/data")

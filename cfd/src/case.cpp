@@ -248,6 +248,7 @@ CfdCase load_case(const toml::table& doc, const std::filesystem::path& file) {
     ss.simplec = s->boolean("simplec", ss.simplec);
     ss.viscous_pressure = s->boolean("viscous_pressure", ss.viscous_pressure);
     ss.anderson = int(s->integer("anderson", 0, 20, ss.anderson));
+    ss.pressure_backend = s->choice("pressure", {"auto", "ldlt", "separable", "cg"}, ss.pressure_backend);  // pressure.hpp
     ss.momentum.theta = s->real("theta", 0.5, 1.0, ss.momentum.theta);  // 1: backward Euler (steady runs)
     c.u_ref = s->real("u_ref", 1e-300, 1e30, u_bc > 0 ? u_bc : 1.0);
     s->reject_unknown_keys();
@@ -266,6 +267,7 @@ CfdCase load_case(const toml::table& doc, const std::filesystem::path& file) {
   P.emplace_back("simple.simplec", c.simple.simplec ? "true" : "false");
   P.emplace_back("simple.viscous_pressure", c.simple.viscous_pressure ? "true" : "false");
   if (c.simple.anderson > 0) P.emplace_back("simple.anderson", std::to_string(c.simple.anderson));
+  if (c.simple.pressure_backend != SimpleSettings{}.pressure_backend) P.emplace_back("simple.pressure", c.simple.pressure_backend);
   P.emplace_back("simple.theta", exact(c.simple.momentum.theta));
 
   if (auto o = root.optional_table("output")) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bouncekit/error.hpp"
+#include "pressure_backends.hpp"
 
 namespace bouncekit::cfd {
 
@@ -80,19 +81,20 @@ class LdltSolver final : public PressureSolver {
     if (ldlt_.info() != Eigen::Success) throw NumericalError("pressure: SimplicialLDLT factorisation failed");
     factored_ = true;
     rhs_.resize(A.rows());
+    sol_.resize(A.rows());
   }
   void solve(const CellField& rhs, CellField& x) override {
     if (!factored_) throw NumericalError("pressure: solve before factor");
     load_rhs(rhs, rhs_);
-    const Eigen::VectorXd sol = ldlt_.solve(rhs_);
+    sol_ = ldlt_.solve(rhs_);  // into the kept storage: no allocation per solve
     if (ldlt_.info() != Eigen::Success) throw NumericalError("pressure: SimplicialLDLT solve failed");
-    for (Eigen::Index k = 0; k < sol.size(); ++k) x.data()[std::size_t(k)] = sol[k];
+    for (Eigen::Index k = 0; k < sol_.size(); ++k) x.data()[std::size_t(k)] = sol_[k];
   }
 
  private:
   bool factored_ = false;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
-  Eigen::VectorXd rhs_;
+  Eigen::VectorXd rhs_, sol_;
 };
 
 // Preconditioned CG from a zero initial guess (p' -> 0 as SIMPLE converges,
@@ -147,25 +149,49 @@ class CgSolver final : public PressureSolver {
   Eigen::VectorXd rhs_;
 };
 
+// "auto": the separable solver where it is the cheaper (a uniform axis, or a
+// short one: detail::separable_is_cheaper), LDLT otherwise. Both are exact
+// direct solvers; they differ in round-off only.
+class AutoSolver final : public PressureSolver {
+ public:
+  std::string name() const override { return impl_ ? impl_->name() : "auto (not factored)"; }
+  void factor(const Grid& g, const PoissonCoefficients& c) override {
+    impl_ = detail::separable_is_cheaper(g, c) ? detail::make_separable_solver() : std::make_unique<LdltSolver>();
+    impl_->factor(g, c);
+  }
+  void solve(const CellField& rhs, CellField& x) override {
+    if (!impl_) throw NumericalError("pressure: solve before factor");
+    impl_->solve(rhs, x);
+  }
+
+ private:
+  std::unique_ptr<PressureSolver> impl_;
+};
+
 }  // namespace
 
 std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& backend, const PressureSolverOptions& options) {
+  if (backend == "auto") return std::make_unique<AutoSolver>();
   if (backend == "ldlt") return std::make_unique<LdltSolver>();
+  if (backend == "separable") return detail::make_separable_solver();
   if (backend == "cg") return std::make_unique<CgSolver>(options);
-  throw InputError("pressure: unknown backend '" + backend + "' (known: ldlt, cg)");
+  throw InputError("pressure: unknown backend '" + backend + "' (known: auto, ldlt, separable, cg)");
 }
 
-CellField mass_imbalance(const Grid& g, const XFaceField& u, const YFaceField& v) {
-  CellField m(g);
+void mass_imbalance(const Grid& g, const XFaceField& u, const YFaceField& v, CellField& m) {
   for (int j = 0; j < g.ny(); ++j)
     for (int i = 0; i < g.nx(); ++i)
       m(i, j) = (u(i + 1, j) - u(i, j)) * g.xface_area(j) + v(i, j + 1) * g.yface_area(i, j + 1) -
                 v(i, j) * g.yface_area(i, j);
+}
+
+CellField mass_imbalance(const Grid& g, const XFaceField& u, const YFaceField& v) {
+  CellField m(g);
+  mass_imbalance(g, u, v, m);
   return m;
 }
 
-double continuity_residual(const Grid& g, const XFaceField& u, const YFaceField& v, double u_ref) {
-  const CellField m = mass_imbalance(g, u, v);
+double continuity_residual(const Grid& g, const CellField& m, double u_ref) {
   double r = 0;
   for (int j = 0; j < g.ny(); ++j)
     for (int i = 0; i < g.nx(); ++i) {
@@ -175,13 +201,24 @@ double continuity_residual(const Grid& g, const XFaceField& u, const YFaceField&
   return r;
 }
 
+double continuity_residual(const Grid& g, const XFaceField& u, const YFaceField& v, double u_ref) {
+  return continuity_residual(g, mass_imbalance(g, u, v), u_ref);
+}
+
 PressureCorrection correct_pressure(const Grid& g, const PoissonCoefficients& c, PressureSolver& solver, double tau,
                                     double alpha_p, double u_ref, FlowState& s, double visc) {
+  PressureWorkspace w(g);
+  return correct_pressure(g, c, solver, tau, alpha_p, u_ref, s, visc, w);
+}
+
+PressureCorrection correct_pressure(const Grid& g, const PoissonCoefficients& c, PressureSolver& solver, double tau,
+                                    double alpha_p, double u_ref, FlowState& s, double visc, PressureWorkspace& w) {
   PressureCorrection out;
-  out.mass_residual = continuity_residual(g, s.u, s.v, u_ref);
-  CellField rhs = mass_imbalance(g, s.u, s.v);
+  CellField& rhs = w.rhs;
+  CellField& pc = w.pc;
+  mass_imbalance(g, s.u, s.v, rhs);
+  out.mass_residual = continuity_residual(g, rhs, u_ref);
   for (double& x : rhs.data()) x = -x / tau;
-  CellField pc(g);
   solver.solve(rhs, pc);
   const int nx = g.nx(), ny = g.ny();
   for (int j = 0; j < ny; ++j)

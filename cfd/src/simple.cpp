@@ -13,6 +13,23 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// Adds the time of its scope to `total` (StepReport's seconds_*).
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), t0_(Clock::now()) {}
+  ~ScopedTimer() { total_ += since(t0_); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  Clock::time_point t0_;
+};
+
+// A contact's jump step and the two after it take this many times max_outer
+// (ParticleSystem::tight_iteration: the jump changes the flow at once).
+constexpr int kTightOuterFactor = 10;
+
 template <class F>
 double max_abs_diff(const F& a, const F& b) {
   double d = 0;
@@ -36,7 +53,7 @@ void SimpleSettings::validate() const {
 
 SimpleSolver::SimpleSolver(Grid grid, Boundary bc, Material mat, SimpleSettings set, double u_ref,
                            std::vector<ParticleSpec> particles)
-    : grid_(std::move(grid)), bc_(bc), bc_old_(bc), mat_(std::move(mat)), set_(set), u_ref_(u_ref) {
+    : grid_(std::move(grid)), bc_(bc), bc_old_(bc), mat_(std::move(mat)), set_(set), u_ref_(u_ref), w_(grid_) {
   set_.validate();
   bc_.validate(grid_);
   momentum_ = std::make_unique<MomentumPredictor>(grid_, bc_, mat_.mu);
@@ -119,87 +136,118 @@ void SimpleSolver::restore(const Snapshot& k) {
   bc_old_ = k.bc_old;
 }
 
+// One time step, §3: the explicit half at t^n, then SIMPLE outer iterations
+// (predict, correct the pressure, rigidify) until converged, then the
+// particles move.
 StepReport SimpleSolver::step(FlowState& s, double dt) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t) + ": bad dt " + fmt_g(dt));
   StepReport rep;
+  begin_step(s, dt, rep);
+  const int max_outer = outer_limit();
+  for (int k = 1; k <= max_outer; ++k) {
+    w_.uk.data() = s.u.data();  // the iterate before this iteration (copied into kept storage)
+    w_.vk.data() = s.v.data();
+    const double tau = predict(s, dt, rep);
+    rep.mass_residual = correct_pressure(s, tau, rep);
+    rep.rigidity = rigidify(s, rep);
+    rep.outer = k;
+    rep.velocity_change = iterate_change(s, dt, k);
+    if (converged(rep)) {
+      rep.converged = true;
+      break;
+    }
+    if (k < max_outer) mix(s, rep);
+  }
+  end_step(s, dt, rep);
+  return rep;
+}
+
+int SimpleSolver::outer_limit() const {
+  return particles_.tight_iteration() ? kTightOuterFactor * set_.max_outer : set_.max_outer;
+}
+
+void SimpleSolver::begin_step(FlowState& s, double dt, StepReport& rep) {
   particles_.begin_step(dt);
   particles_.jump_free(grid_, s);  // collision at t^n: a free jump moves the fluid too (CollisionSettings::Jump)
   // The explicit half at t^n with the boundary of t^n, then the boundary of t^{n+1}.
   apply_boundary_velocity(grid_, bc_old_, s.u, s.v);
-  const XFaceField u0 = s.u;
-  const YFaceField v0 = s.v;
-  auto t0 = Clock::now();
-  std::optional<FlowState> body;  // the bodies' rigid velocity, for their excess inertia (RigiditySettings::inertia)
-  if (mat_.rho_convect > 0) {
-    body = s;
-    particles_.impose_rigid_velocity(grid_, *body);
+  w_.u0.data() = s.u.data();
+  w_.v0.data() = s.v.data();
+  {
+    ScopedTimer timer(rep.seconds_momentum);
+    const bool body = mat_.rho_convect > 0;  // the bodies' rigid velocity, for their excess inertia (RigiditySettings::inertia)
+    if (body) {
+      w_.body = s;
+      particles_.impose_rigid_velocity(grid_, w_.body);
+    }
+    momentum_->explicit_part(grid_, bc_old_, mat_, s, dt, set_.momentum.theta, body ? &w_.body : nullptr, w_.ex);
+    apply_boundary_velocity(grid_, bc_, s.u, s.v);
   }
-  const MomentumExplicit ex =
-      momentum_->explicit_part(grid_, bc_old_, mat_, s, dt, set_.momentum.theta, body ? &*body : nullptr);
-  apply_boundary_velocity(grid_, bc_, s.u, s.v);
-  rep.seconds_momentum += since(t0);
-  const int max_outer = particles_.tight_iteration() ? 10 * set_.max_outer : set_.max_outer;
   if (set_.anderson > 0) {
-    t0 = Clock::now();
+    ScopedTimer timer(rep.seconds_mix);
     if (!mixer_) mixer_.emplace(set_.anderson, u_ref_, mat_.rho_f);
     particles_.force_faces(s, force_fx_, force_fy_);
     mixer_->start(dt, force_fx_, force_fy_, s);
-    rep.seconds_mix += since(t0);
   }
-  for (int k = 1; k <= max_outer; ++k) {
-    const XFaceField uk = s.u;
-    const YFaceField vk = s.v;
-    t0 = Clock::now();
-    const MomentumResult mr = momentum_->predict(grid_, bc_, mat_, ex, dt, set_.momentum, s);
-    apply_outflow_velocity(grid_, bc_, s.u, s.v);  // from u*: held fixed (Neumann) in the p' solve
-    const double tau = correction_scale(grid_, mat_, mr, set_.simplec, dt);
-    rep.seconds_momentum += since(t0);
-    rep.sweeps += mr.sweeps_u + mr.sweeps_v;
-    t0 = Clock::now();
-    const PressureCorrection pc = correct_pressure(grid_, pc_, *solver_, tau, set_.alpha_p, u_ref_, s,
-                                                   set_.viscous_pressure ? set_.momentum.theta * mat_.mu : 0.0);
-    rep.seconds_pressure += since(t0);
-    if (!particles_.empty()) {
-      t0 = Clock::now();
-      rep.rigidity = particles_.rigidify(grid_, mr, mat_, u_ref_, s);
-      rep.seconds_rigidity += since(t0);
-    }
-    rep.outer = k;
-    rep.mass_residual = pc.mass_residual;
-    rep.velocity_change = std::max(max_abs_diff(s.u, uk), max_abs_diff(s.v, vk)) / u_ref_;
-    if (!std::isfinite(rep.velocity_change) || rep.velocity_change > 1e6)
-      throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t + dt) +
-                           ": the velocity diverged (outer iteration " + std::to_string(k) +
-                           ", change " + fmt_g(rep.velocity_change) + " U_ref)");
-    if (rep.mass_residual < set_.tol_mass && rep.velocity_change < set_.tol_velocity &&
-        rep.rigidity < set_.rigidity.tol) {
-      rep.converged = true;
-      break;
-    }
-    if (mixer_ && k < max_outer) {
-      t0 = Clock::now();
-      mixer_->mix(s);
-      rep.seconds_mix += since(t0);
-    }
-  }
+}
+
+double SimpleSolver::predict(FlowState& s, double dt, StepReport& rep) {
+  ScopedTimer timer(rep.seconds_momentum);
+  momentum_->predict(grid_, bc_, mat_, w_.ex, dt, set_.momentum, s, w_.mr);
+  apply_outflow_velocity(grid_, bc_, s.u, s.v);  // from u*: held fixed (Neumann) in the p' solve
+  rep.sweeps += w_.mr.sweeps_u + w_.mr.sweeps_v;
+  return correction_scale(grid_, mat_, w_.mr, set_.simplec, dt);
+}
+
+double SimpleSolver::correct_pressure(FlowState& s, double tau, StepReport& rep) {
+  ScopedTimer timer(rep.seconds_pressure);
+  const double visc = set_.viscous_pressure ? set_.momentum.theta * mat_.mu : 0.0;
+  return cfd::correct_pressure(grid_, pc_, *solver_, tau, set_.alpha_p, u_ref_, s, visc, w_.pressure).mass_residual;
+}
+
+double SimpleSolver::rigidify(FlowState& s, StepReport& rep) {
+  if (particles_.empty()) return 0.0;
+  ScopedTimer timer(rep.seconds_rigidity);
+  return particles_.rigidify(grid_, w_.mr, mat_, u_ref_, s);
+}
+
+double SimpleSolver::iterate_change(const FlowState& s, double dt, int k) const {
+  const double change = std::max(max_abs_diff(s.u, w_.uk), max_abs_diff(s.v, w_.vk)) / u_ref_;
+  if (!std::isfinite(change) || change > 1e6)
+    throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t + dt) +
+                         ": the velocity diverged (outer iteration " + std::to_string(k) + ", change " +
+                         fmt_g(change) + " U_ref)");
+  return change;
+}
+
+bool SimpleSolver::converged(const StepReport& rep) const {
+  return rep.mass_residual < set_.tol_mass && rep.velocity_change < set_.tol_velocity &&
+         rep.rigidity < set_.rigidity.tol;
+}
+
+void SimpleSolver::mix(FlowState& s, StepReport& rep) {
+  if (!mixer_) return;
+  ScopedTimer timer(rep.seconds_mix);
+  mixer_->mix(s);
+}
+
+void SimpleSolver::end_step(FlowState& s, double dt, StepReport& rep) {
   rep.continuity = continuity_residual(grid_, s.u, s.v, u_ref_);
-  rep.max_du = std::max(max_abs_diff(s.u, u0), max_abs_diff(s.v, v0));
+  rep.max_du = std::max(max_abs_diff(s.u, w_.u0), max_abs_diff(s.v, w_.v0));
   for (double x : s.p.data())
     if (!std::isfinite(x))
       throw NumericalError("simple: step " + std::to_string(s.step + 1) + " at t = " + fmt_g(s.t + dt) +
                            ": NaN in the pressure");
   if (!particles_.empty()) {  // update: the particles move, the density follows
-    t0 = Clock::now();
+    ScopedTimer timer(rep.seconds_rigidity);
     particles_.end_step(grid_, mat_, s, dt, s.t + dt);
     particles_.fill_density(grid_, mat_);
     particles_.carry_force(grid_, s);
-    rep.seconds_rigidity += since(t0);
   }
   s.t += dt;
   ++s.step;
   bc_old_ = bc_;
-  return rep;
 }
 
 }  // namespace bouncekit::cfd

@@ -59,6 +59,8 @@ struct MomentumSettings {
 struct MomentumExplicit {
   XFaceField ru;
   YFaceField rv;
+  MomentumExplicit() = default;
+  explicit MomentumExplicit(const Grid& g) : ru(g), rv(g) {}
 };
 
 // Diagonals of the (under-relaxed) momentum systems: what SIMPLE's velocity
@@ -69,6 +71,8 @@ struct MomentumResult {
   XFaceField nb_u;  // sum of the neighbour coefficients (SIMPLEC's a_P - sum a_nb)
   YFaceField nb_v;
   int sweeps_u = 0, sweeps_v = 0;
+  MomentumResult() = default;
+  explicit MomentumResult(const Grid& g) : ap_u(g), ap_v(g), nb_u(g), nb_v(g) {}
 };
 
 // The momentum predictor of one run. What depends on the grid only (the
@@ -89,12 +93,15 @@ class MomentumPredictor {
   MomentumPredictor(MomentumPredictor&&) noexcept;
   MomentumPredictor& operator=(MomentumPredictor&&) noexcept;
 
-  MomentumExplicit explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt,
-                                 double theta, const FlowState* body = nullptr) const;
+  // The explicit half into ex (built for g: MomentumExplicit(g)); only its interior nodes are written.
+  void explicit_part(const Grid& g, const Boundary& bc, const Material& m, const FlowState& s, double dt, double theta,
+                     const FlowState* body, MomentumExplicit& ex) const;
   // One predictor solve: overwrites s.u, s.v (interior faces) with u*, v*
   // solving the linearised CN momentum equations with the current pressure s.p.
-  MomentumResult predict(const Grid& g, const Boundary& bc, const Material& m, const MomentumExplicit& ex, double dt,
-                         const MomentumSettings& set, FlowState& s);
+  // res (built for g: MomentumResult(g)) receives the diagonals; only its
+  // interior nodes are written, so the storage is kept from call to call.
+  void predict(const Grid& g, const Boundary& bc, const Material& m, const MomentumExplicit& ex, double dt,
+               const MomentumSettings& set, FlowState& s, MomentumResult& res);
 
  private:
   struct Impl;

@@ -81,17 +81,29 @@ struct PressureSolverOptions {
 std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& backend,
                                                      const PressureSolverOptions& options = {});
 
-// Net outward volume flux of every cell (m^3/s per radian in axisymmetric runs).
+// Net outward volume flux of every cell (m^3/s per radian in axisymmetric runs), into m.
+void mass_imbalance(const Grid& g, const XFaceField& u, const YFaceField& v, CellField& m);
 CellField mass_imbalance(const Grid& g, const XFaceField& u, const YFaceField& v);
 // Dimensionless continuity residual: max over cells |net outflow| / (U_ref * total face area of the cell).
 double continuity_residual(const Grid& g, const XFaceField& u, const YFaceField& v, double u_ref);
+// The same from a mass imbalance m already computed (mass_imbalance).
+double continuity_residual(const Grid& g, const CellField& m, double u_ref);
 
 struct PressureCorrection {
   double mass_residual = 0;  // continuity_residual of the predictor u* (before the correction)
 };
+// The grid-sized storage of correct_pressure, kept for a run (no allocation per outer iteration).
+struct PressureWorkspace {
+  CellField rhs;  // the mass imbalance, then the p' right-hand side -m / tau
+  CellField pc;   // p'
+  PressureWorkspace() = default;
+  explicit PressureWorkspace(const Grid& g) : rhs(g), pc(g) {}
+};
 // Solves for p' with the given tau, corrects u, v (interior faces) and
 // p += alpha_p (p' - visc div u*). visc = 0 is SIMPLE's update; visc = theta mu
 // adds the viscous part of the Schur complement's inverse (see SimpleSettings::viscous_pressure).
+PressureCorrection correct_pressure(const Grid& g, const PoissonCoefficients& c, PressureSolver& solver, double tau,
+                                    double alpha_p, double u_ref, FlowState& s, double visc, PressureWorkspace& w);
 PressureCorrection correct_pressure(const Grid& g, const PoissonCoefficients& c, PressureSolver& solver, double tau,
                                     double alpha_p, double u_ref, FlowState& s, double visc = 0.0);
 

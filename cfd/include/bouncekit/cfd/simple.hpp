@@ -127,6 +127,32 @@ class SimpleSolver {
   double seconds_factor() const { return seconds_factor_; }
 
  private:
+  // The steps of §3 (step() calls them in order), each adding its time to rep.
+  void begin_step(FlowState& s, double dt, StepReport& rep);     // t^n: the explicit half of CN, boundaries
+  double predict(FlowState& s, double dt, StepReport& rep);      // u*, v* (eqs 3.1-3.2); returns tau
+  double correct_pressure(FlowState& s, double tau, StepReport& rep);  // p', u, v, p; returns the mass residual
+  double rigidify(FlowState& s, StepReport& rep);               // F (eqs 3.3-3.7), with §4 in contact
+  double iterate_change(const FlowState& s, double dt, int k) const;  // max |u^k - u^{k-1}| / U_ref; guards divergence
+  bool converged(const StepReport& rep) const;
+  void mix(FlowState& s, StepReport& rep);                        // Anderson (SimpleSettings::anderson)
+  void end_step(FlowState& s, double dt, StepReport& rep);       // residuals, guards, the particles move
+  int outer_limit() const;
+
+  // The storage of a step, kept for the run: no grid-sized allocation per
+  // step or outer iteration (glibc hands large blocks back to the kernel, and
+  // each fresh one is faulted in and zeroed; the fields here are written, not
+  // reset, each time: see MomentumPredictor and correct_pressure).
+  struct Workspace {
+    XFaceField u0, uk;  // u^n (for max_du) and the previous iterate (for the velocity change)
+    YFaceField v0, vk;
+    FlowState body;     // the bodies' rigid velocity (Material::rho_convect > 0)
+    MomentumExplicit ex;
+    MomentumResult mr;
+    PressureWorkspace pressure;
+    Workspace() = default;
+    explicit Workspace(const Grid& g) : u0(g), uk(g), v0(g), vk(g), ex(g), mr(g), pressure(g) {}
+  };
+
   Grid grid_;
   Boundary bc_;
   Boundary bc_old_;  // the boundary of the last step (t^n), for the explicit half of CN
@@ -140,6 +166,7 @@ class SimpleSolver {
   std::optional<AndersonMixer> mixer_;           // kept from step to step: its storage is reused
   std::vector<std::size_t> force_fx_, force_fy_;  // the step's force faces, for the mixer
   double seconds_factor_ = 0;
+  Workspace w_;  // after grid_: built from it
 };
 
 }  // namespace bouncekit::cfd
