@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -67,15 +68,17 @@ int bench_case(const BenchOptions& o) {
 
 // The fixed cylinder's reference: the solver's own C_D extrapolated to an
 // infinite domain and a zero cell width (bench/cylinder_reference.sh, the
-// table and the Richardson extrapolation in docs/performance.md).
+// table and the Richardson extrapolation in docs/performance.md). NaN until
+// that series is complete: the benchmark then reports its C_D and time only.
 struct CylinderReference {
   int re;
-  double cd, uncertainty;  // the converged C_D and its uncertainty (absolute)
+  double cd, uncertainty;  // the converged C_D and its uncertainty (absolute); NaN: not yet measured
   double dennis_chang;     // Dennis & Chang 1970, J. Fluid Mech. 42, 471-489
 };
+constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 constexpr CylinderReference kCylinders[] = {
-    {20, 2.0, 0.0, 2.045},
-    {40, 1.5, 0.0, 1.522},
+    {20, kNotMeasured, kNotMeasured, 2.045},
+    {40, kNotMeasured, kNotMeasured, 1.522},
 };
 
 int bench_cylinder(const BenchOptions& o) {
@@ -95,14 +98,16 @@ int bench_cylinder(const BenchOptions& o) {
     const nlohmann::json j = read_summary(opt.out);
     const double d = 2 * c.particles[0].radius, q = 0.5 * c.density * c.u_ref * c.u_ref * d;
     const double cd = j["particles"][0]["fx"].get<double>() / q;
+    const bool known = std::isfinite(ref.cd);
     const double dev = cd / ref.cd - 1;
     // issue 28 item 3: within 0.3% of the converged reference.
-    within = within && r.converged && std::abs(dev) <= 3e-3;
+    within = within && r.converged && (!known || std::abs(dev) <= 3e-3);
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     rows.push_back({{"Re", ref.re},
                     {"C_D", cd},
-                    {"C_D_reference", ref.cd},
-                    {"C_D_reference_uncertainty", ref.uncertainty},
-                    {"deviation", dev},
+                    {"C_D_reference", num(ref.cd)},
+                    {"C_D_reference_uncertainty", num(ref.uncertainty)},
+                    {"deviation", num(dev)},
                     {"C_D_Dennis_Chang_1970", ref.dennis_chang},
                     {"seconds", seconds},
                     {"cells", j["cells"]},
@@ -110,12 +115,14 @@ int bench_cylinder(const BenchOptions& o) {
                     {"outer_iterations", j["outer_iterations_total"]},
                     {"converged", r.converged},
                     {"case", file.string()}});
-    if (!o.json)
-      std::printf("cylinder Re %d: %.1f s wall, %ld cells, %ld steps, %ld outer iterations; C_D %.4f against the "
-                  "converged %.4f +- %.4f (%+.2f%%; Dennis & Chang 1970: %.3f)%s\n",
-                  ref.re, seconds, j["cells"].get<long>(), j["steps"].get<long>(),
-                  j["outer_iterations_total"].get<long>(), cd, ref.cd, ref.uncertainty, 100 * dev, ref.dennis_chang,
-                  r.converged ? "" : " NOT CONVERGED");
+    if (o.json) continue;
+    std::printf("cylinder Re %d: %.1f s wall, %ld cells, %ld steps, %ld outer iterations; C_D %.4f", ref.re, seconds,
+                j["cells"].get<long>(), j["steps"].get<long>(), j["outer_iterations_total"].get<long>(), cd);
+    if (known)
+      std::printf(" against the converged %.4f +- %.4f (%+.2f%%)", ref.cd, ref.uncertainty, 100 * dev);
+    else
+      std::printf(" (the converged reference is not yet measured: docs/performance.md)");
+    std::printf("; Dennis & Chang 1970: %.3f%s\n", ref.dennis_chang, r.converged ? "" : "; NOT CONVERGED");
   }
   if (o.json) std::cout << rows.dump(2) << "\n";
   return within ? 0 : 1;

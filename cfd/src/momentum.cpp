@@ -29,6 +29,21 @@ inline void add_face(double& aP, double& b, double& anb, double D, double F, dou
   b -= theta * rc * F * dq;  // deferred correction: QUICK - upwind, from the latest iterate
 }
 
+// The four faces W, E, S, N of a node (F the outward fluxes), then the
+// under-relaxed diagonal and source (fill_row's end) and the diagonals SIMPLE
+// needs (MomentumResult).
+inline void finish_row(System& sys, std::size_t k, const NodeCoefficients& c, const std::array<double, 4>& F,
+                       const std::array<double, 4>& dq, double aP, double b, double rc, double theta, double alpha,
+                       double x_cur, double& ap, double& nb) {
+  double* anb[4] = {&sys.aW[k], &sys.aE[k], &sys.aS[k], &sys.aN[k]};
+  for (int q = 0; q < 4; ++q) add_face(aP, b, *anb[q], c.D[q], F[q], dq[q], rc, theta);
+  const double aPr = aP / alpha;
+  sys.aP[k] = aPr;
+  sys.b[k] = b + (aPr - aP) * x_cur;
+  ap = aPr;
+  nb = sys.aW[k] + sys.aE[k] + sys.aS[k] + sys.aN[k] + sys.wW[k] + sys.wE[k];
+}
+
 // The QUICK - upwind value of a face from its weights (QuickLine::operator()):
 // towards the next node (F >= 0) on (m1, p0, p1), else on (p2, p1, p0).
 inline double quick(const QuickLine& q, int k, double F, double m1, double p0, double p1, double p2) {
@@ -59,9 +74,9 @@ void u_rows_interior(const Grid& g, const QuickTables& q, const NodeCoefficients
   const double* vS = row(s.v, j);
   const double* vN = row(s.v, j + 1);
   const double theta = set.theta, alpha = set.alpha_u;
-  const std::size_t row = std::size_t(j) * (nx + 1);
+  const std::size_t k0 = std::size_t(j) * (nx + 1);
   for (int i = i0; i < i1; ++i) {
-    const std::size_t k = row + std::size_t(i);
+    const std::size_t k = k0 + std::size_t(i);
     const NodeCoefficients& cf = c[k];
     const double rho = m.rho_u(i, j), rc = convect(m, rho);
     const double hw = 0.5 * X.width(i - 1), he = 0.5 * X.width(i);
@@ -77,15 +92,8 @@ void u_rows_interior(const Grid& g, const QuickTables& q, const NodeCoefficients
     const double force = s.fx(i, j) + (rho - m.rho_ref) * m.gravity1;
     double aP = rho * vol / dt + theta * cf.sink;
     double b = ex.ru(i, j) + (s.p(i - 1, j) - s.p(i, j)) * Ax + force * vol;
-    add_face(aP, b, su.aW[k], cf.D[0], -Fw, dqw, rc, theta);
-    add_face(aP, b, su.aE[k], cf.D[1], Fe, dqe, rc, theta);
-    add_face(aP, b, su.aS[k], cf.D[2], -Fs, dqs, rc, theta);
-    add_face(aP, b, su.aN[k], cf.D[3], Fn, dqn, rc, theta);
-    const double aPr = aP / alpha;
-    su.aP[k] = aPr;
-    su.b[k] = b + (aPr - aP) * u[i];
-    res.ap_u(i, j) = aPr;
-    res.nb_u(i, j) = su.aW[k] + su.aE[k] + su.aS[k] + su.aN[k] + su.wW[k] + su.wE[k];
+    finish_row(su, k, cf, {-Fw, Fe, -Fs, Fn}, {dqw, dqe, dqs, dqn}, aP, b, rc, theta, alpha, u[i], res.ap_u(i, j),
+               res.nb_u(i, j));
   }
 }
 
@@ -106,9 +114,9 @@ void v_rows_interior(const Grid& g, const QuickTables& q, const NodeCoefficients
   const double* uS = row(s.u, j - 1);
   const double* uN = row(s.u, j);
   const double theta = set.theta, alpha = set.alpha_u;
-  const std::size_t row = std::size_t(j) * nx;
+  const std::size_t k0 = std::size_t(j) * nx;
   for (int i = i0; i < i1; ++i) {
-    const std::size_t k = row + std::size_t(i);
+    const std::size_t k = k0 + std::size_t(i);
     const NodeCoefficients& cf = c[k];
     const double rho = m.rho_v(i, j), rc = convect(m, rho);
     const double Fw = (uS[i] * hs * mcs + uN[i] * hn * mcn);
@@ -127,15 +135,8 @@ void v_rows_interior(const Grid& g, const QuickTables& q, const NodeCoefficients
     const double force = s.fy(i, j) + (rho - m.rho_ref) * m.gravity2;
     double aP = rho * vol / dt + theta * cf.sink;
     double b = ex.rv(i, j) + fp + force * vol;
-    add_face(aP, b, sv.aW[k], cf.D[0], -Fw, dqw, rc, theta);
-    add_face(aP, b, sv.aE[k], cf.D[1], Fe, dqe, rc, theta);
-    add_face(aP, b, sv.aS[k], cf.D[2], -Fs, dqs, rc, theta);
-    add_face(aP, b, sv.aN[k], cf.D[3], Fn, dqn, rc, theta);
-    const double aPr = aP / alpha;
-    sv.aP[k] = aPr;
-    sv.b[k] = b + (aPr - aP) * v[i];
-    res.ap_v(i, j) = aPr;
-    res.nb_v(i, j) = sv.aW[k] + sv.aE[k] + sv.aS[k] + sv.aN[k] + sv.wW[k] + sv.wE[k];
+    finish_row(sv, k, cf, {-Fw, Fe, -Fs, Fn}, {dqw, dqe, dqs, dqn}, aP, b, rc, theta, alpha, v[i], res.ap_v(i, j),
+               res.nb_v(i, j));
   }
 }
 

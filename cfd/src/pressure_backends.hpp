@@ -11,7 +11,11 @@ namespace bouncekit::cfd::detail {
 std::unique_ptr<PressureSolver> make_separable_solver();
 
 // The shorter axis' length up to which the dense-eigenvector transform is
-// used by "auto" on a grid with no uniform axis (beyond it LDLT is cheaper).
+// used by "auto" on a grid with no uniform axis. An estimate, not a
+// measurement: the two dense products cost 4 n_a flops a cell, against ~540
+// instructions a cell for an LDLT solve on the §5.1 grid (callgrind,
+// docs/performance.md), so the break-even is near n_a = 128; half of it
+// leaves room for the cache misses of the larger products.
 constexpr int kDenseSeparableMax = 64;
 
 // Whether "auto" takes the separable backend on this grid: a uniform axis

@@ -105,6 +105,51 @@ struct Totals {
   double min_gap = std::numeric_limits<double>::infinity(), max_speed = 0;
 };
 
+// The checkpoint entries of Totals: one table drives both save and restore
+// (the file's entries are sorted by name, so its bytes do not depend on the
+// order here). Optional: added after the first checkpoints were written; a
+// file without it (an older bouncekit) keeps the default on restore.
+struct TotalsEntry {
+  const char* name;
+  double Totals::*real = nullptr;
+  long Totals::*integer = nullptr;
+  bool optional = false;
+};
+constexpr TotalsEntry kTotalsEntries[] = {
+    {"dt", &Totals::last_dt},
+    {"outer_total", nullptr, &Totals::outer},
+    {"unconverged_steps", nullptr, &Totals::unconverged},
+    {"sweeps_total", nullptr, &Totals::sweeps, true},
+    {"max_continuity", &Totals::max_continuity},
+    {"continuity", &Totals::continuity},
+    {"rate", &Totals::rate},
+    {"seconds_momentum", &Totals::s_momentum},
+    {"seconds_pressure", &Totals::s_pressure},
+    {"seconds_rigidity", &Totals::s_rigidity},
+    {"seconds_mix", &Totals::s_mix, nullptr, true},
+    {"seconds_io", &Totals::s_io},
+    {"seconds_step", &Totals::s_step},
+    {"min_gap", &Totals::min_gap, nullptr, true},
+    {"max_speed", &Totals::max_speed, nullptr, true},
+};
+
+void save_totals(const Totals& t, Checkpoint& k) {
+  for (const TotalsEntry& e : kTotalsEntries) {
+    if (e.real) k.set(e.name, t.*e.real);
+    else k.set(e.name, std::int64_t(t.*e.integer));
+  }
+  k.set("converged", std::int64_t(t.converged));
+}
+
+void restore_totals(const Checkpoint& k, Totals& t) {
+  for (const TotalsEntry& e : kTotalsEntries) {
+    if (e.optional && !k.has(e.name)) continue;
+    if (e.real) t.*e.real = k.real(e.name);
+    else t.*e.integer = long(k.integer(e.name));
+  }
+  t.converged = k.integer("converged") != 0;
+}
+
 void plot(const fs::path& dir, const std::string& units) {
   const std::string tu = units == "nondimensional" ? "" : (units == "SI" ? " [s]" : " [s] (CGS)");
   Figure r;
@@ -282,24 +327,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     }
     s.t = k.real("t");
     s.step = long(k.integer("step"));
-    tot.last_dt = k.real("dt");
-    tot.outer = long(k.integer("outer_total"));
-    tot.unconverged = long(k.integer("unconverged_steps"));
-    if (k.has("sweeps_total")) tot.sweeps = long(k.integer("sweeps_total"));
-    tot.max_continuity = k.real("max_continuity");
-    tot.continuity = k.real("continuity");
-    tot.rate = k.real("rate");
-    tot.converged = k.integer("converged") != 0;
-    tot.s_momentum = k.real("seconds_momentum");
-    tot.s_pressure = k.real("seconds_pressure");
-    tot.s_rigidity = k.real("seconds_rigidity");
-    if (k.has("seconds_mix")) tot.s_mix = k.real("seconds_mix");
-    tot.s_io = k.real("seconds_io");
-    tot.s_step = k.real("seconds_step");
-    if (k.has("min_gap")) {
-      tot.min_gap = k.real("min_gap");
-      tot.max_speed = k.real("max_speed");
-    }
+    restore_totals(k, tot);
     ts.restore(k.array("timeseries"));
   };
   if (opt.resume) {
@@ -395,8 +423,6 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     k.set("h_min", c.simple.collision.h_min);
     k.set("e_dc", c.simple.collision.e_dc);
     k.set("lubrication_cutoff", c.simple.collision.lubrication_cutoff);
-    k.set("min_gap", tot.min_gap);
-    k.set("max_speed", tot.max_speed);
     k.set("code_version", std::string(version_string()));
     k.set("u", s.u.data());
     k.set("v", s.v.data());
@@ -416,20 +442,7 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     if (frame.enabled()) k.set("frame", std::vector<double>{frame.offset(), frame.velocity()});
     k.set("t", s.t);
     k.set("step", std::int64_t(s.step));
-    k.set("dt", tot.last_dt);
-    k.set("outer_total", std::int64_t(tot.outer));
-    k.set("unconverged_steps", std::int64_t(tot.unconverged));
-    k.set("sweeps_total", std::int64_t(tot.sweeps));
-    k.set("max_continuity", tot.max_continuity);
-    k.set("continuity", tot.continuity);
-    k.set("rate", tot.rate);
-    k.set("converged", std::int64_t(tot.converged));
-    k.set("seconds_momentum", tot.s_momentum);
-    k.set("seconds_pressure", tot.s_pressure);
-    k.set("seconds_rigidity", tot.s_rigidity);
-    k.set("seconds_mix", tot.s_mix);
-    k.set("seconds_io", tot.s_io);
-    k.set("seconds_step", tot.s_step);
+    save_totals(tot, k);
     k.set("timeseries", ts.data());
     std::vector<double> ft;
     std::string names;
@@ -568,15 +581,24 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
   std::size_t shown = 0;
   if (!opt.quiet) progress = std::make_unique<Progress>("cfd " + c.file.filename().string(), total);
 
-  while (!done()) {
+  // Choose dt: the case's, or the CFL step (the first one no longer than a
+  // cell crossed at the boundary speed), cut to end at t_end, then to catch a
+  // contact within its window (§4) and to stop a prescribed body at a step's end.
+  // Returns it with the step before the contact cuts (dt_free).
+  auto choose_dt = [&](double& dt_free) {
     double dt = c.dt ? *c.dt : cfl_time_step(g, s, c.cfl, c.dt_max);
     if (!c.dt && s.step == 0 && u_bc > 0) dt = std::min(dt, c.cfl * h / u_bc);
     if (!c.steady && s.t + dt > c.t_end + 1e-9 * dt) dt = c.t_end - s.t;
-    const double dt_free = dt;
+    dt_free = dt;
     dt = solver.particles().contact_time_step(dt);  // a contact is caught within its window (§4)
     dt = solver.particles().stop_time_step(s.t, dt);  // a prescribed body stops at the end of a step
+    return dt;
+  };
+
+  // Advance: one time step (SimpleSolver::step), redone shorter when a gap went
+  // past the catch window; a numerical failure writes the outputs and the reason.
+  auto advance = [&](double& dt, double dt_free) {
     StepReport sr;
-    const auto t0 = Clock::now();
     try {
       // Near a contact the step is redone, shorter, if a gap went past the
       // catch window: the state before it is kept.
@@ -627,8 +649,13 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
       if (progress) progress->finish();
       throw NumericalError(msg);
     }
-    tot.s_step += since(t0);
-    step_seconds.push_back(since(t0));
+    return sr;
+  };
+
+  // Record: the totals, the step's row of the time series.
+  auto record = [&](const StepReport& sr, double dt, double seconds) {
+    tot.s_step += seconds;
+    step_seconds.push_back(seconds);
     tot.s_momentum += sr.seconds_momentum;
     tot.s_pressure += sr.seconds_pressure;
     tot.s_rigidity += sr.seconds_rigidity;
@@ -653,28 +680,46 @@ RunResult run_case(const CfdCase& c, const RunOptions& opt) {
     if (frame.enabled()) row.insert(row.end(), {frame.offset(), frame.velocity()});
     if (s.step % c.every_timeseries == 0) ts.add_row(row);
     last_row = row;
+  };
+
+  // Write: the frames and checkpoints that fall on this step.
+  auto write_outputs = [&] {
     if (c.every_vtk > 0 && s.step % c.every_vtk == 0) write_frame();
     if (c.every_checkpoint > 0 && s.step % c.every_checkpoint == 0) {
       write_series();
       save_checkpoint();
     }
+  };
+
+  // The caller's observers (RunOptions::on_step, stop_after), then the progress line.
+  auto observe = [&] {
     const StepView view{g, s, solver.particles().particles(), solver.particles().cell_fraction()};
     if (opt.on_step) opt.on_step(view);
     if (opt.stop_after && opt.stop_after(view)) stopped = true;
-    if (progress) {
-      std::size_t done_now = 0;
-      if (by_steps) {
-        done_now = std::size_t(s.step);
-      } else if (c.steady) {
-        if (rate0 == 0) rate0 = std::max(tot.rate, 10 * c.tol);
-        const double f = std::log(rate0 / std::max(tot.rate, 1e-300)) / std::log(rate0 / c.tol);
-        done_now = tot.converged ? 1000 : std::size_t(1000 * std::clamp(f, 0.0, 0.999));
-      } else {
-        done_now = std::size_t(1000 * std::min(1.0, s.t / c.t_end));
-      }
-      shown = std::max(shown, done_now);
-      progress->update(shown);
+    if (!progress) return;
+    std::size_t done_now = 0;
+    if (by_steps) {
+      done_now = std::size_t(s.step);
+    } else if (c.steady) {
+      if (rate0 == 0) rate0 = std::max(tot.rate, 10 * c.tol);
+      const double f = std::log(rate0 / std::max(tot.rate, 1e-300)) / std::log(rate0 / c.tol);
+      done_now = tot.converged ? 1000 : std::size_t(1000 * std::clamp(f, 0.0, 0.999));
+    } else {
+      done_now = std::size_t(1000 * std::min(1.0, s.t / c.t_end));
     }
+    shown = std::max(shown, done_now);
+    progress->update(shown);
+  };
+
+  // The run: choose dt -> advance -> record -> write.
+  while (!done()) {
+    double dt_free = 0;
+    double dt = choose_dt(dt_free);
+    const auto t0 = Clock::now();
+    const StepReport sr = advance(dt, dt_free);
+    record(sr, dt, since(t0));
+    write_outputs();
+    observe();
   }
   if (progress) progress->finish();
   // The end: a checkpoint (so the run can be extended), then a last frame if the interval missed it.

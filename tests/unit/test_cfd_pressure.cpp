@@ -1,6 +1,9 @@
 // The p' solver backends (cfd/pressure.hpp): "ldlt" and "cg" solve the same
 // pinned p' system on a stretched planar grid, an axisymmetric one and (ldlt)
-// a periodic channel; unknown backend names are input errors.
+// a periodic channel; "separable" (and "auto") agree with "ldlt" to within
+// the bound their two measured residuals set, by the DCT on a uniform axis
+// and by dense eigenvectors on a stretched one; unknown backend names are
+// input errors.
 #define BOOST_TEST_MODULE cfd_pressure
 #include <boost/test/unit_test.hpp>
 #include <cmath>
@@ -36,6 +39,17 @@ System axisymmetric() {
   Boundary bc = Boundary::cavity(0.0);
   bc[Side::south].kind = BcKind::symmetry_axis;
   return {g, poisson_coefficients(g, bc, rho)};
+}
+
+System cavity_uniform() {
+  Grid g(make_axis(0.0, {{1.0, 32, 1.0}}), make_axis(0.0, {{0.75, 24, 1.0}}), Geometry::planar);
+  return {g, poisson_coefficients(g, Boundary::cavity(0.0), rho)};
+}
+
+// Stretched along x, uniform along y: the DCT runs along axis 2.
+System planar_uniform_y() {
+  Grid g(make_refined_axis(-1.0, 1.0, 0.2, 0.2, 0.01, 0.2, 1.15), make_axis(0.0, {{0.5, 20, 1.0}}), Geometry::planar);
+  return {g, poisson_coefficients(g, Boundary::cavity(0.0), rho)};
 }
 
 System periodic_channel() {
@@ -179,7 +193,62 @@ void check_agree(const System& s, unsigned seed) {
   BOOST_TEST(std::abs(x2(0, 0)) <= bound);
 }
 
+// Separable against LDLT. Both are direct; with x_s, x_l their solutions and
+// r = b - A x their residuals (measured with the independent residual()),
+// e = x_s - x_l = A^-1 (r_l - r_s), so ||e||_2 <= ||A^-1||_2 (||r_s||_2 +
+// ||r_l||_2): 1.1 covers the power iteration's last digits. The separable
+// solve's own backward error is bounded as LDLT's (10 n eps, n the longer
+// axis: its transforms and tridiagonal solves sum O(n) terms a node) times
+// the condition of its eigenvector basis, sqrt(max W / min W) with W the
+// transform axis' mass factor (V = W^-1/2 Q, Q orthogonal).
+void check_separable(const System& s, const std::string& name, unsigned seed, const std::string& expect) {
+  auto ldlt = make_pressure_solver("ldlt");
+  auto sep = make_pressure_solver(name);
+  ldlt->factor(s.grid, s.c);
+  sep->factor(s.grid, s.c);
+  BOOST_TEST_MESSAGE(name << ": " << sep->name());
+  BOOST_TEST(sep->name().find(expect) != std::string::npos);
+  const CellField b = random_rhs(s.grid, seed);
+  CellField xl(s.grid), xs(s.grid);
+  ldlt->solve(b, xl);
+  sep->solve(b, xs);
+  const Residual rl = residual(s, b, xl), rs = residual(s, b, xs);
+  double wmax = 0, wmin = 1e300;
+  const bool along1 = sep->name().find("along axis 1") != std::string::npos;
+  const int n = along1 ? s.grid.nx() : s.grid.ny();
+  for (int m = 0; m < n; ++m) {
+    const double w = along1 ? s.grid.x().width(m) : s.grid.xface_area(m);
+    wmax = std::max(wmax, w), wmin = std::min(wmin, w);
+  }
+  const double eta = rs.r_inf / (rs.a_inf * rs.x_inf + rs.b_inf);
+  const double eta_bound = 10.0 * std::max(s.grid.nx(), s.grid.ny()) * std::numeric_limits<double>::epsilon() *
+                           std::sqrt(wmax / wmin);
+  const double inv = inverse_norm(*ldlt, s.grid);
+  const double bound = 1.1 * inv * (rs.r2 + rl.r2);
+  CellField e(s.grid);
+  for (std::size_t k = 0; k < e.data().size(); ++k) e.data()[k] = xs.data()[k] - xl.data()[k];
+  BOOST_TEST_MESSAGE("  backward error " << eta << " (bound " << eta_bound << "); ||x_s - x_l||_2 = " << norm2(e)
+                                         << " <= " << bound << " (||x|| = " << norm2(xl) << ")");
+  BOOST_TEST(eta < eta_bound);
+  BOOST_TEST(norm2(e) <= bound);
+  BOOST_TEST(bound < 1e-9 * norm2(xl));  // the bound itself is tight enough to mean something
+  BOOST_TEST(xs(0, 0) == 0.0);           // the same pin as LDLT's
+}
+
 }  // namespace
+
+BOOST_AUTO_TEST_CASE(separable_dense_planar_stretched) { check_separable(planar_stretched(), "separable", 5, "dense"); }
+BOOST_AUTO_TEST_CASE(separable_dct_axisymmetric) { check_separable(axisymmetric(), "separable", 6, "DCT along axis 1"); }
+BOOST_AUTO_TEST_CASE(separable_dct_cavity) { check_separable(cavity_uniform(), "auto", 7, "DCT along axis 2"); }
+BOOST_AUTO_TEST_CASE(separable_dct_along_axis_2) { check_separable(planar_uniform_y(), "separable", 8, "DCT along axis 2"); }
+BOOST_AUTO_TEST_CASE(separable_dense_periodic) { check_separable(periodic_channel(), "separable", 9, "dense eigenvectors along axis 1"); }
+
+BOOST_AUTO_TEST_CASE(separable_refuses_a_non_separable_matrix) {
+  System s = planar_stretched();
+  s.c.cx(5, 3) *= 1.5;  // a face of another density
+  auto sep = make_pressure_solver("separable");
+  BOOST_CHECK_THROW(sep->factor(s.grid, s.c), bouncekit::InputError);
+}
 
 BOOST_AUTO_TEST_CASE(backends_agree_planar_stretched) { check_agree(planar_stretched(), 1); }
 
@@ -218,7 +287,8 @@ BOOST_AUTO_TEST_CASE(cg_reports_non_convergence) {
 BOOST_AUTO_TEST_CASE(solve_before_factor_is_numerical_error) {
   const System s = planar_stretched();
   CellField b(s.grid), x(s.grid);
-  for (const char* name : {"ldlt", "cg"}) BOOST_CHECK_THROW(make_pressure_solver(name)->solve(b, x), bouncekit::NumericalError);
+  for (const char* name : {"ldlt", "cg", "separable", "auto"})
+    BOOST_CHECK_THROW(make_pressure_solver(name)->solve(b, x), bouncekit::NumericalError);
 }
 
 BOOST_AUTO_TEST_CASE(unknown_backend_is_input_error) {

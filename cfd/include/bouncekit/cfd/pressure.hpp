@@ -30,15 +30,24 @@
 // (cg IC: IncompleteCholesky, natural ordering; with Eigen's default AMD
 // ordering it was 3-6x slower still.) All agree with ldlt to <= 1.5e-10
 // relative (max norm); ldlt's residual is 1e-13-4e-12 relative, round-off.
-// Decision: "ldlt", factored once per run, stays the default. Its factor
-// costs what 2-50 pfmg solves or under one cg solve cost, and each of the
-// thousands of solves of a run is then 10-50x faster than hypre PCG+PFMG
-// and 100-200x faster than cg. "cg" (CG + Jacobi: with natural-ordering IC it
-// needs 2.5-4.5x fewer iterations but was as fast or slower) is kept as a
-// cross-check and for matrices too large to factor; it starts from zero,
-// since p' -> 0 as SIMPLE converges and the previous p' is no better a guess.
-// hypre is measured only (bench/, needs MPI): it would pay only if the p'
-// matrix changed every iteration, which the constant rho_f rules out.
+// ldlt's factor costs what 2-50 pfmg solves or under one cg solve cost, and
+// each of the thousands of solves of a run is then 10-50x faster than hypre
+// PCG+PFMG and 100-200x faster than cg; but its solve alone was a third of a
+// SIMPLE outer iteration on the §5.1 grid (17% of its instructions). Hence
+// "separable" (pressure_separable.cpp): the same matrix diagonalised along one
+// axis, the DCT on a uniform axis (FFTW, O(n log n) a line) or dense
+// eigenvectors on a short stretched one (O(n_a^2) a line), then one
+// tridiagonal solve a mode. Exact like ldlt (backward error ~1e-18 on the
+// unit test's grids, as ldlt's), cheaper: 959 -> 236 million instructions for
+// 30 solves on the §5.1 grid, and no factorisation (callgrind, docs/performance.md). Decision: "auto" is the
+// default: separable where an axis is uniform or at most
+// detail::kDenseSeparableMax cells long, ldlt otherwise (both axes stretched
+// and long: the dense transform's n_a^2 loses). The two differ in round-off
+// only (docs/performance.md: the outputs compared). "cg" (CG + Jacobi: with
+// natural-ordering IC it needs 2.5-4.5x fewer iterations but was as fast or
+// slower) is kept as a cross-check and for matrices too large to factor; it
+// starts from zero, since p' -> 0 as SIMPLE converges and the previous p' is
+// no better a guess. hypre is measured only (bench/, needs MPI).
 #include <memory>
 #include <string>
 
@@ -76,8 +85,10 @@ struct PressureSolverOptions {
   double tolerance = 1e-10;  // stop at ||b - A x|| <= tolerance ||b||
   int max_iterations = 0;    // 0: 2 n (n unknowns); NumericalError when reached
 };
-// Backends: "ldlt" (Eigen SimplicialLDLT, the default) and "cg" (Eigen
-// ConjugateGradient + Jacobi preconditioner); InputError for any other name.
+// Backends: "auto" (the default: separable or ldlt, see above), "ldlt" (Eigen
+// SimplicialLDLT), "separable" (InputError from factor() unless the
+// coefficients are separable) and "cg" (Eigen ConjugateGradient + Jacobi
+// preconditioner); InputError for any other name.
 std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& backend,
                                                      const PressureSolverOptions& options = {});
 

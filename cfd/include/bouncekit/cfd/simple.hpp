@@ -31,7 +31,9 @@ struct SimpleSettings {
   int max_outer = 50;         // outer iterations per step
   double tol_mass = 1e-6;     // predictor continuity residual (dimensionless, see continuity_residual)
   double tol_velocity = 1e-6; // max |u^{k+1} - u^k| / U_ref between outer iterations
-  std::string pressure_backend = "ldlt";
+  // The p' solver (pressure.hpp): "auto" takes the separable direct solver
+  // where it is the cheaper (a uniform axis, or a short one), LDLT otherwise.
+  std::string pressure_backend = "auto";
   // Velocity-correction scale. false (SIMPLE): tau = max rho V / a_P. true
   // (SIMPLEC, Van Doormaal & Raithby 1984): tau = max rho V / (a_P - sum a_nb).
   // SIMPLE neglects the neighbours' response to p', so when diffusion
