@@ -42,7 +42,9 @@ Grid box_grid(int n, double ratio = 1.0) {
 }
 
 MomentumResult unit_diagonal(const Grid& g) {
-  MomentumResult mr{XFaceField(g, 1.0), YFaceField(g, 1.0), XFaceField(g), YFaceField(g), 0, 0};
+  MomentumResult mr(g);
+  mr.ap_u = XFaceField(g, 1.0);
+  mr.ap_v = YFaceField(g, 1.0);
   return mr;
 }
 
