@@ -66,6 +66,7 @@ bouncekit_test(unit.cfd_run_observer SOURCE unit/test_cfd_run_observer.cpp LABEL
 bouncekit_test(unit.cfd_prescribed_stop SOURCE unit/test_cfd_prescribed_stop.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_inertia SOURCE unit/test_cfd_inertia.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.verify_run_checks SOURCE unit/test_verify_run_checks.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
+bouncekit_test(unit.verify_convergence SOURCE unit/test_verify_convergence.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 bouncekit_test(unit.verify_case_text SOURCE unit/test_verify_case_text.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
 bouncekit_test(unit.verify_run_once SOURCE unit/test_verify_run_once.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)

@@ -2,6 +2,7 @@
 add_library(bouncekit_verify
   src/check.cpp
   src/reference_data.cpp
+  src/convergence.cpp
   src/check_brenner.cpp
   src/check_added_mass.cpp
   src/check_roughness_log.cpp
@@ -31,6 +32,7 @@ add_library(bouncekit_verify
   src/vortex_frames.cpp
   src/pair_run.cpp
   src/case_text.cpp
+  src/case_variant.cpp
   src/figures.cpp
   src/film_runs.cpp
   src/check_experiments.cpp

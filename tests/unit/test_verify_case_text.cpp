@@ -1,11 +1,13 @@
-// verify's case-file helpers (verify/src/case_text.hpp): the interpolation the
-// collision checks compare reference curves with, the line replacement that
-// makes a check's grid or time step, and the CSV reader of a run's outputs.
+// verify's case-file helpers (verify/src/case_text.hpp, case_variant.hpp): the
+// interpolation the collision checks compare reference curves with, the typed
+// key edits that make a check's grid, step or parameters, and the CSV reader
+// of a run's outputs.
 #define BOOST_TEST_MODULE verify_case_text
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include "bouncekit/error.hpp"
@@ -25,16 +27,93 @@ BOOST_AUTO_TEST_CASE(interpolation_is_linear_inside_and_nan_outside) {
   BOOST_TEST(std::isnan(interpolate_linear(x, y, 3.1)));
 }
 
-BOOST_AUTO_TEST_CASE(replace_once_replaces_the_first_and_names_the_file_when_absent) {
-  std::string text = "fine = 0.01,\nfine = 0.01,\ndt = 5e-4\n";
-  replace_once(text, "fine = 0.01,", "fine = 0.02,", "case.toml");
-  BOOST_TEST(text == "fine = 0.02,\nfine = 0.01,\ndt = 5e-4\n");
+namespace {
+// A small valid case: a sphere above a wall, two refined axes.
+const char* kCase = R"(units = "nondimensional"
+[grid]
+geometry = "axisymmetric"
+[grid.z]
+refined = {lo = 0.0, hi = 8.0, focus = 0.0, band = 3.0, fine = 0.25, coarse = 1.0, growth = 1.2}
+[grid.r]
+refined = {lo = 0.0, hi = 6.0, focus = 0.0, band = 1.5, fine = 0.25, coarse = 1.0, growth = 1.2}
+[fluid]
+density = 1.0
+viscosity = 5.0
+[boundary.west]
+kind = "wall"
+[boundary.east]
+kind = "wall"
+[boundary.south]
+kind = "symmetry_axis"
+[boundary.north]
+kind = "wall"
+[time]
+dt = 0.05
+t_end = 1.0
+[[particle]]
+radius = 1.0
+density = 2.0
+z = 4.0
+[collision]
+h_min = 0.25
+e_dc = 1.0
+[simple]
+max_outer = 30
+)";
+
+std::filesystem::path write_case(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("bouncekit-test-variant-" + name);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "in.toml") << kCase;
+  return dir;
+}
+
+std::string message_of(const std::function<void()>& f) {
   try {
-    replace_once(text, "dt = 1e-3", "dt = 2e-3", "case.toml");
-    BOOST_FAIL("no error for a missing line");
+    f();
   } catch (const InputError& e) {
-    BOOST_TEST(std::string(e.what()).find("case.toml") != std::string::npos);
+    return e.what();
   }
+  return "";
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_case_variant_sets_adds_and_scales_typed_keys_through_the_parser) {
+  const auto dir = write_case("ok");
+  const cfd::CfdCase base = CaseVariant{}.load(dir / "in.toml", dir / "base");
+  CaseVariant v;
+  v.scale_grid_and_step(0.25, 0.05, 0.5).set("fluid.viscosity", 2.5).set("particle[0].density", 3.0);
+  v.set("simple.max_outer", 12).add("collision.jump", "free").until(0.5);
+  const cfd::CfdCase c = v.load(dir / "in.toml", dir / "variant");
+  // Exact: the values are written and read back (toml++ prints doubles round-trip).
+  BOOST_TEST(c.viscosity == 2.5);
+  BOOST_TEST(c.particles.at(0).density == 3.0);
+  BOOST_TEST(c.simple.max_outer == 12);
+  BOOST_TEST(*c.dt == 0.025);
+  BOOST_TEST(c.t_end == 0.5);
+  BOOST_TEST(int(c.simple.collision.jump) == int(cfd::CollisionSettings::Jump::free));
+  // Halving the band's cell: more cells on both axes, the same extent.
+  BOOST_TEST(c.grid.nx() > base.grid.nx());
+  BOOST_TEST(c.grid.ny() > base.grid.ny());
+  BOOST_TEST(c.grid.x().hi() == base.grid.x().hi());
+  // The parser made the record: the parameters follow the edits.
+  BOOST_TEST(c.physics_hash != base.physics_hash);
+  BOOST_TEST(std::filesystem::exists(dir / "variant" / "case.toml"));
+  // A value at 10 significant digits, as the checks' variants write them.
+  BOOST_TEST(as_written(1.0 / 3.0, 10) == 0.3333333333);
+}
+
+BOOST_AUTO_TEST_CASE(a_case_variant_names_the_file_and_path_of_a_key_it_cannot_edit) {
+  const auto dir = write_case("bad");
+  auto fails = [&](const CaseVariant& v) { return message_of([&] { v.load(dir / "in.toml", dir / "out"); }); };
+  const std::string missing = fails(CaseVariant{}.set("fluid.viscositx", 1.0));
+  BOOST_TEST(missing.find("in.toml") != std::string::npos);
+  BOOST_TEST(missing.find("fluid.viscositx") != std::string::npos);
+  BOOST_TEST(fails(CaseVariant{}.set("simple.max_outer", 2.0)).find("another type") != std::string::npos);
+  BOOST_TEST(fails(CaseVariant{}.add("collision.h_min", 0.1)).find("has it already") != std::string::npos);
+  BOOST_TEST(fails(CaseVariant{}.add("film.model", "none")).find("no table") != std::string::npos);
+  BOOST_TEST(fails(CaseVariant{}.scale_grid_and_step(0.125, 0.05, 0.5)).find("edit both together") != std::string::npos);
+  BOOST_TEST(fails(CaseVariant{}.scale_grid_and_step(0.25, 0.04, 0.5)).find("time.dt") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(csv_columns_by_name_text_as_nan_and_bad_rows_named) {
@@ -94,12 +173,3 @@ BOOST_AUTO_TEST_CASE(first_contact_is_the_first_row_and_nan_without_one) {
   std::filesystem::remove_all(dir);
 }
 
-// The grid/step scaling the CFD checks refine their case files with: both
-// refined axes' "fine" and the step, each once, in the file's own spelling.
-BOOST_AUTO_TEST_CASE(scale_grid_and_step_refines_both_axes_and_the_step) {
-  std::string text = "[grid.z]\nrefined = {fine = 0.0625, coarse = 2}\n[grid.r]\nrefined = {fine = 0.0625, coarse = 2}\n"
-                     "[time]\ndt = 0.05\nt_end = 12\n";
-  for (const auto& [from, to] : scale_grid_and_step(0.0625, "0.05", 0.5)) replace_once(text, from, to, "case.toml");
-  BOOST_TEST(text == "[grid.z]\nrefined = {fine = 0.03125, coarse = 2}\n[grid.r]\nrefined = {fine = 0.03125, coarse = 2}\n"
-                     "[time]\ndt = 0.025\nt_end = 12\n");
-}

@@ -38,29 +38,31 @@ namespace {
 
 constexpr double kBranchGap = 0.025;  // cm: > 77 um + 4 dt V + 4 windows (run.cpp) at dt 1e-4, V 30 cm/s
 
-// The grid lines of the case file and the quick grid (cells 2x, dt 2x).
-const std::vector<std::pair<std::string, std::string>> kQuickGrid = {
-    {"segments = [{length = 0.2291, cells = 88, ratio = 1.04}, {length = 0.5959, cells = 63}, {length = 3.175, "
-     "cells = 38, ratio = 1.1}]",
-     "segments = [{length = 0.2319, cells = 45, ratio = 1.08}, {length = 0.5931, cells = 32}, {length = 3.175, "
-     "cells = 31, ratio = 1.1}]"},
-    {"segments = [{length = 0.2181, cells = 58, ratio = 1.04}, {length = 0.08185, cells = 9}, {length = 1.7, "
-     "cells = 31, ratio = 1.1}]",
-     "segments = [{length = 0.2266, cells = 30, ratio = 1.08}, {length = 0.07343, cells = 4}, {length = 1.7, "
-     "cells = 25, ratio = 1.1}]"},
-    {"\ndt = 5e-5\n", "\ndt = 1e-4\n"}};
+// The quick grid: cells 2x on both axes' segments (same lengths to 0.5%), dt 2x.
+void set_quick_grid(CaseVariant& v) {
+  const double z[][3] = {{0.2319, 45, 1.08}, {0.5931, 32, 0}, {3.175, 31, 1.1}};
+  const double r[][3] = {{0.2266, 30, 1.08}, {0.07343, 4, 0}, {1.7, 25, 1.1}};
+  for (int axis = 0; axis < 2; ++axis)
+    for (int k = 0; k < 3; ++k) {
+      const double* seg = axis == 0 ? z[k] : r[k];
+      const std::string pre = std::string("grid.") + (axis == 0 ? "z" : "r") + ".segments[" + std::to_string(k) + "].";
+      v.set(pre + "length", seg[0]).set(pre + "cells", int(seg[1]));
+      if (seg[2] > 0) v.set(pre + "ratio", seg[2]);
+    }
+  v.set("time.dt", 1e-4);
+}
 
 cfd::CfdCase load_variant(const ParameterSet& p, double h_min, bool full, const fs::path& dir, double cutoff = 0,
                           bool free_jump = false) {
   CaseVariant v;
-  if (!full) v.replace = kQuickGrid;
-  v.replace.push_back({"\ndensity = 7.8\n", "\ndensity = " + fmt_g(p.rho_p, 8) + "\n"});
-  v.replace.push_back({"\nviscosity = 0.1\n", "\nviscosity = " + fmt_g(p.mu, 8) + "\n"});
-  v.replace.push_back({"\nh_min = 3.02e-5\n", "\nh_min = " + fmt_g(h_min, 8) + "\n"});
-  if (cutoff > 0) v.replace.push_back({"\ne_dc = 0.97\n", "\nlubrication_cutoff = " + fmt_g(cutoff, 8) + "\ne_dc = 0.97\n"});
-  if (free_jump) v.replace.push_back({"\ne_dc = 0.97\n", "\njump = \"free\"\ne_dc = 0.97\n"});
+  if (!full) set_quick_grid(v);
+  v.set("particle[0].density", as_written(p.rho_p, 8));
+  v.set("fluid.viscosity", as_written(p.mu, 8));
+  v.set("collision.h_min", as_written(h_min, 8));
+  if (cutoff > 0) v.add("collision.lubrication_cutoff", as_written(cutoff, 8));
+  if (free_jump) v.add("collision.jump", "free");
   v.t_end = 0.06;  // a bound: the runs stop 1.5 ms after their contact
-  return load_case_variant(fs::path(BOUNCEKIT_CASES_DIR) / "bounce-roughness.toml", v, dir);
+  return v.load(fs::path(BOUNCEKIT_CASES_DIR) / "bounce-roughness.toml", dir);
 }
 
 // What a branch needs of its approach.

@@ -1,15 +1,10 @@
 #include "case_text.hpp"
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
-#include "bouncekit/atomic_file.hpp"
-#include "bouncekit/cfd/case.hpp"
-#include "bouncekit/cfd/run.hpp"
 #include "bouncekit/error.hpp"
 
 namespace bouncekit::verify {
@@ -20,13 +15,6 @@ std::string read_text_file(const std::filesystem::path& f) {
   std::ostringstream o;
   o << in.rdbuf();
   return o.str();
-}
-
-void replace_once(std::string& text, const std::string& from, const std::string& to,
-                  const std::filesystem::path& file) {
-  const auto k = text.find(from);
-  if (k == std::string::npos) throw InputError(file.string() + ": expected the text '" + from + "' (the check replaces it)");
-  text.replace(k, from.size(), to);
 }
 
 FirstContact read_first_contact(const std::filesystem::path& run_dir) {
@@ -75,48 +63,12 @@ std::map<std::string, std::vector<double>> read_csv_columns(const std::filesyste
   return out;
 }
 
-std::vector<std::pair<std::string, std::string>> scale_grid_and_step(double fine0, const std::string& dt0,
-                                                                     double factor) {
-  char from[64], fine[64], dt[64];
-  std::snprintf(from, sizeof from, "fine = %.10g,", fine0);
-  std::snprintf(fine, sizeof fine, "fine = %.10g,", fine0 * factor);
-  std::snprintf(dt, sizeof dt, "\ndt = %.10g\n", std::stod(dt0) * factor);
-  return {{from, fine}, {from, fine}, {"\ndt = " + dt0 + "\n", dt}};
-}
-
 double interpolate_linear(const std::vector<double>& x, const std::vector<double>& y, double at) {
   const auto it = std::lower_bound(x.begin(), x.end(), at);
   if (it == x.end()) return std::numeric_limits<double>::quiet_NaN();
   const std::size_t k = std::size_t(it - x.begin());
   if (k == 0) return at == x[0] ? y[0] : std::numeric_limits<double>::quiet_NaN();
   return y[k - 1] + (at - x[k - 1]) / (x[k] - x[k - 1]) * (y[k] - y[k - 1]);
-}
-
-cfd::CfdCase load_case_variant(const std::filesystem::path& file, const CaseVariant& v,
-                               const std::filesystem::path& dir) {
-  std::string text = read_text_file(file);
-  for (const auto& [from, to] : v.replace) replace_once(text, from, to, file);
-  ensure_directory(dir);
-  write_file_atomic(dir / "case.toml", text);
-  cfd::CfdCase c = cfd::load_case(dir / "case.toml");
-  if (!std::isnan(v.t_end)) c.t_end = v.t_end;
-  return c;
-}
-
-double run_loaded_case(const cfd::CfdCase& c, const std::filesystem::path& dir,
-                       std::function<void(const cfd::StepView&)> on_step) {
-  cfd::RunOptions opt;
-  opt.out = dir / "run";
-  opt.quiet = true;
-  opt.on_step = std::move(on_step);
-  std::filesystem::remove_all(opt.out);
-  const auto t0 = std::chrono::steady_clock::now();
-  cfd::run_case(c, opt);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double run_case_variant(const std::filesystem::path& file, const CaseVariant& v, const std::filesystem::path& dir) {
-  return run_loaded_case(load_case_variant(file, v, dir), dir);
 }
 
 }  // namespace bouncekit::verify

@@ -52,24 +52,14 @@ struct BounceRun {
 
 // Runs verify/cases/<name>.toml with its grid refined from the file's d/h =
 // per_d0 (smallest cell `fine0`, step dt0) to per_d (dt scaled with h).
-BounceRun run_bounce(const std::string& name, double fine0, const std::string& dt0, int per_d0, int per_d,
-                     const fs::path& dir) {
+BounceRun run_bounce(const std::string& name, double fine0, double dt0, int per_d0, int per_d, const fs::path& dir) {
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / (name + ".toml");
-  std::string text = read_text_file(file);
-  for (const auto& [from, to] : scale_grid_and_step(fine0, dt0, double(per_d0) / per_d))
-    replace_once(text, from, to, file);
-  ensure_directory(dir);
-  write_file_atomic(dir / "case.toml", text);
-  const cfd::CfdCase c = cfd::load_case(dir / "case.toml");
-  cfd::RunOptions opt;
-  opt.out = dir / "run";
-  opt.quiet = true;
-  fs::remove_all(opt.out);
-  const auto t0 = std::chrono::steady_clock::now();
-  cfd::run_case(c, opt);
+  const cfd::CfdCase c = CaseVariant{}.scale_grid_and_step(fine0, dt0, double(per_d0) / per_d).load(file, dir);
+  const double seconds = run_loaded_case(c, dir);
+  const fs::path out = dir / "run";
   BounceRun r;
   r.u_in = -c.particles.at(0).u1;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = seconds;
   r.per_d = per_d;
   r.dt = *c.dt;
   r.h_min = c.simple.collision.h_min;
@@ -78,12 +68,12 @@ BounceRun run_bounce(const std::string& name, double fine0, const std::string& d
   r.rho_f = c.density;
   r.rho_p = c.particles[0].density;
   r.mu = c.viscosity;
-  auto ts = read_csv_columns(opt.out / "timeseries.csv");
+  auto ts = read_csv_columns(out / "timeseries.csv");
   r.t = ts.at("t");
   r.h = ts.at("p1_gap");
   r.v = ts.at("p1_u");
   r.min_gap = *std::min_element(r.h.begin(), r.h.end());
-  const FirstContact fc = read_first_contact(opt.out);
+  const FirstContact fc = read_first_contact(out);
   r.contacts = fc.count;
   if (r.contacts > 0) {
     r.t_c = fc.t_start;
@@ -135,7 +125,7 @@ CheckResult check_cfd_sphere_wall_bounce(const CheckContext& ctx) {
   const std::vector<int> grids = ctx.full ? std::vector<int>{32, 64} : std::vector<int>{16, 32};
   std::vector<BounceRun> runs;
   for (int n : grids)
-    runs.push_back(run_bounce("sphere-wall-bounce", 0.01875, "2e-4", 16, n, base / ("d_over_h_" + std::to_string(n))));
+    runs.push_back(run_bounce("sphere-wall-bounce", 0.01875, 2e-4, 16, n, base / ("d_over_h_" + std::to_string(n))));
   CheckResult res;
   res.run_dir = (base / ("d_over_h_" + std::to_string(grids.back())) / "run").string();
   res.summary = "Steel sphere (d = 0.3, rho_p = 7.8) released from rest in oil (rho_f = 0.935, mu = 0.1), "

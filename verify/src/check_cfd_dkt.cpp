@@ -62,11 +62,9 @@ struct DktRun {
 // The case file with its band's cell (0.01 cm) scaled to d / per_d, and the step dt.
 DktRun run_dkt(double per_d, double step, double t_end, const fs::path& dir) {
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "dkt-uhlmann.toml";
-  char fine[64], dt[64];
-  std::snprintf(fine, sizeof fine, "fine = %.10g,", 0.01 * 25.0 / per_d);
-  std::snprintf(dt, sizeof dt, "\ndt = %.10g\n", step);
-  // x, then y: the band's cell on both axes
-  const CaseVariant variant{{{"fine = 0.01,", fine}, {"fine = 0.01,", fine}, {"\ndt = 5e-4\n", dt}}, t_end};
+  CaseVariant variant;
+  variant.set_fine_cell(0.01, 0.01 * 25.0 / per_d).set("time.dt", as_written(step, 10));
+  variant.t_end = t_end;
   const double seconds = run_case_variant(file, variant, dir);
   const cfd::CfdCase c = cfd::load_case(dir / "case.toml");
   const fs::path out = dir / "run";

@@ -47,6 +47,7 @@
 #include "bouncekit/format.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/verify/check.hpp"
+#include "bouncekit/verify/convergence.hpp"
 #include "case_text.hpp"
 
 namespace bouncekit::verify {
@@ -102,17 +103,10 @@ struct FengRun {
 };
 
 FengRun run_feng(const fs::path& case_file, bool quick, double t_max, const fs::path& dir) {
-  std::string text = read_text_file(case_file);
-  if (quick) {
-    replace_once(text, "segments = [{length = 0.75, cells = 100}]", "segments = [{length = 0.75, cells = 30}]",
-                 case_file);
-    replace_once(text, "fine = 0.0075, coarse = 0.05, growth = 1.02", "fine = 0.025, coarse = 0.1, growth = 1.05",
-                 case_file);
-  }
-  ensure_directory(dir);
-  const fs::path run_case_file = dir / "case.toml";
-  write_file_atomic(run_case_file, text);
-  cfd::CfdCase c = cfd::load_case(run_case_file);
+  CaseVariant quick_grid;  // 30 cells across the channel, 0.025 cm in the band (the file: 100, 0.0075)
+  quick_grid.set("grid.x.segments[0].cells", 30).set("grid.y.refined.fine", 0.025);
+  quick_grid.set("grid.y.refined.coarse", 0.1).set("grid.y.refined.growth", 1.05);
+  cfd::CfdCase c = (quick ? quick_grid : CaseVariant{}).load(case_file, dir);
   FengRun r;
   r.W = c.grid.x().hi() - c.grid.x().lo();
   r.d = 2 * c.particles.at(0).radius;
@@ -259,24 +253,23 @@ CheckResult check_cfd_feng_sedimentation(const CheckContext& ctx) {
   // sequence (blended rim), extrapolated. Reported, not judged, so the finer
   // grids are --full's: d/h 40 was 57 of the quick check's 103 s (2026-12-16).
   std::vector<int> grids = quick ? std::vector<int>{20} : std::vector<int>{20, 40, 80};
-  std::vector<double> drag;
+  ConvergenceTable drag;  // d/h and the held drag
   for (int n : grids) {
-    drag.push_back(run_held(fc, a.d / n, V_ref, base / ("held-re6.28-" + std::to_string(n))).drag);
+    drag.add(n, run_held(fc, a.d / n, V_ref, base / ("held-re6.28-" + std::to_string(n))).drag);
     res.items.push_back({.name = "held disc's drag at Re 6.28 / buoyant weight, d/h " + std::to_string(n),
-                         .measured = drag.back() / weight,
+                         .measured = drag.value(drag.finest()) / weight,
                          .note = "1 if Re 6.28 were the terminal Re"});
   }
   double order = 1.0;
   if (drag.size() >= 3) {
-    const std::size_t k = drag.size() - 1;
-    order = std::log2((drag[k - 1] - drag[k - 2]) / (drag[k] - drag[k - 1]));
+    order = drag.order_from_three(drag.finest());
     res.items.push_back({.name = "observed order of the held drag in h",
                          .measured = order,
                          .note = "grid ratio 2"});
     if (!std::isfinite(order) || order <= 0) order = 1.0;
   }
   if (drag.size() >= 2) {
-    const double extrap = drag.back() + (drag.back() - drag[drag.size() - 2]) / (std::pow(2.0, order) - 1);
+    const double extrap = drag.richardson(order);
     res.items.push_back({.name = "held drag at Re 6.28, extrapolated to h = 0 / buoyant weight",
                          .measured = extrap / weight,
                          .note = "Richardson, order " + fmt_g(order)});

@@ -79,25 +79,22 @@ CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
   std::vector<PairRun> runs;
   // --full to t = 0.7 s: by 0.8 s the pair has tumbled and a disc leaves the
   // 5 cm window that follows the leading one (measured).
-  runs.push_back(run_pair(name, "h 0.01, dt 0.001", {{}, ctx.full ? 0.7 : 0.6}, base / "base"));
+  runs.push_back(run_pair(name, "h 0.01, dt 0.001", CaseVariant{}.until(ctx.full ? 0.7 : 0.6), base / "base"));
   if (ctx.full) {
-    runs.push_back(run_pair(name, "h 0.01, dt 0.0005", {{{"\ndt = 0.001\n", "\ndt = 0.0005\n"}}, 0.3}, base / "dt"));
+    runs.push_back(run_pair(name, "h 0.01, dt 0.0005", CaseVariant{}.set("time.dt", 0.0005).until(0.3), base / "dt"));
     runs.push_back(run_pair(name, "h 0.0066, dt 0.00033",
-                            {{{"fine = 0.01,", "fine = 0.0066,"},
-                              {"fine = 0.01,", "fine = 0.0066,"},
-                              {"\ndt = 0.001\n", "\ndt = 0.00033\n"}},
-                             0.3},
+                            CaseVariant{}.set_fine_cell(0.01, 0.0066).set("time.dt", 0.00033).until(0.3),
                             base / "mesh"));
-    runs.push_back(
-        run_pair(name, "h_min 2.6% d", {{{"\nh_min = 2.5e-5\n", "\nh_min = 0.0065\n"}}, 0.7}, base / "rough"));
+    runs.push_back(run_pair(name, "h_min 2.6% d", CaseVariant{}.set("collision.h_min", 0.0065).until(0.7), base / "rough"));
     // The kiss with 20 Anderson-mixed outer iterations per step, to 0.3 s: how far the case's 8
     // plain ones leave it from converged (the tumbling after it is chaotic, see the header).
     runs.push_back(run_pair(name, "Anderson 3, 20 per step",
-                            {{{"\nmax_outer = 8\n", "\nmax_outer = 20\nanderson = 3\n"}}, 0.3}, base / "mixed"));
+                            CaseVariant{}.set("simple.max_outer", 20).add("simple.anderson", 3).until(0.3),
+                            base / "mixed"));
     // The trailing disc 0.5% d off the centreline (the perturbation of the paper's Fig. 11): the
     // aligned pair is unstable, and how long it survives sets the whole run's Re_max.
     runs.push_back(run_pair(name, "trailing disc 0.5% d off the centreline",
-                            {{{"\nx = 1.0\ny = 2.0\n", "\nx = 1.00125\ny = 2.0\n"}}, 0.7}, base / "offset"));
+                            CaseVariant{}.set("particle[1].x", 1.00125).until(0.7), base / "offset"));
   }
   const PairRun& r = runs.front();
   CheckResult res;

@@ -125,19 +125,14 @@ struct LowReVariant {
 LowReRun run_lowre_variant(const LowReVariant& w, const fs::path& dir) {
   const int per_a = w.per_a, max_outer = w.max_outer;
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "vs-reduced-lowre.toml";
-  char buf[96];
-  CaseVariant v{scale_grid_and_step(0.0625, "0.05", 16.0 / per_a), w.t_end};
-  v.replace.push_back({"\nmax_outer = 30\n", "\nmax_outer = " + std::to_string(max_outer) + "\n"});
-  if (!std::isnan(w.h_min)) {
-    std::snprintf(buf, sizeof buf, "\nh_min = %.10g\n", w.h_min);
-    v.replace.push_back({"\nh_min = 0.25\n", buf});
-  }
+  CaseVariant v;
+  v.scale_grid_and_step(0.0625, 0.05, 16.0 / per_a).set("simple.max_outer", max_outer);
+  v.t_end = w.t_end;
+  if (!std::isnan(w.h_min)) v.set("collision.h_min", as_written(w.h_min, 10));
   if (!std::isnan(w.rho_p)) {
     // V_t = 2 (rho_p - rho_f) g a^2 / (9 mu) = 1 with a = 1, mu = 5, rho_f = 1.
-    std::snprintf(buf, sizeof buf, "\ndensity = %.10g\n", w.rho_p);
-    v.replace.push_back({"\ndensity = 180.0\n", buf});
-    std::snprintf(buf, sizeof buf, "\nz = %.17g\n", -45.0 / (2 * (w.rho_p - 1)));
-    v.replace.push_back({"\nz = -0.12569832402234637\n", buf});
+    v.set("particle[0].density", as_written(w.rho_p, 10));
+    v.set("gravity.z", -45.0 / (2 * (w.rho_p - 1)));  // %.17g: exact
   }
   LowReRun r;
   r.per_a = per_a;
@@ -145,7 +140,7 @@ LowReRun run_lowre_variant(const LowReVariant& w, const fs::path& dir) {
   if (w.film.model == cfd::FilmModel::none) {
     r.seconds = run_case_variant(file, v, dir);
   } else {
-    cfd::CfdCase with = load_case_variant(file, v, dir);
+    cfd::CfdCase with = v.load(file, dir);
     cfd::set_film(with, w.film);
     r.seconds = run_loaded_case(with, dir);
   }

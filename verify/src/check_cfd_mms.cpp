@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bouncekit/verify/check.hpp"
+#include "bouncekit/verify/convergence.hpp"
 #include "bouncekit/verify/mms.hpp"
 
 namespace bouncekit::verify {
@@ -42,39 +43,29 @@ CheckResult mms_check(const CheckContext& ctx, MmsGeometry geo) {
     s += buf;
   }
   res.summary = s;
+  // One table per error norm: the finest pair judged (the issue's bars), the coarser pairs reported.
+  struct Norm {
+    std::string label;
+    double MmsResult::*e;
+    double bar;
+    const char* source;
+  };
+  const Norm norms[] = {{cu, &MmsResult::e_u, 1.9, "issue 3: spatial order >= 1.9 in L2 for u"},
+                        {cv, &MmsResult::e_v, 1.9, "issue 3: spatial order >= 1.9 in L2 for u"},
+                        {"p", &MmsResult::e_p, 1.8, "issue 3: spatial order >= 1.8 in L2 for p"}};
+  std::vector<ConvergenceTable> tables(3);
+  for (std::size_t j = 0; j < 3; ++j)
+    for (const MmsResult& m : r) tables[j].add(m.n, m.*norms[j].e);
   const std::size_t last = r.size() - 1;
-  auto order = [&](double MmsResult::*e, std::size_t k) { return std::log2(r[k - 1].*e / (r[k].*e)); };
-  for (std::size_t k = 1; k < last; ++k) {
-    std::snprintf(buf, sizeof buf, "n = %d / %d", r[k - 1].n, r[k].n);
-    res.items.push_back({.name = std::string("observed order of ") + cu + ", " + buf,
-                         .measured = order(&MmsResult::e_u, k),
-                         .note = "coarser pair"});
-    res.items.push_back({.name = std::string("observed order of ") + cv + ", " + buf,
-                         .measured = order(&MmsResult::e_v, k),
-                         .note = "coarser pair"});
-    res.items.push_back({.name = std::string("observed order of p, ") + buf,
-                         .measured = order(&MmsResult::e_p, k),
-                         .note = "coarser pair"});
+  auto pair = [&](std::size_t k) { return "n = " + std::to_string(r[k - 1].n) + " / " + std::to_string(r[k].n); };
+  for (std::size_t k = 1; k < last; ++k)
+    for (std::size_t j = 0; j < 3; ++j)
+      res.items.push_back(tables[j].report_order("observed order of " + norms[j].label + ", " + pair(k), k, "coarser pair"));
+  for (std::size_t j = 0; j < 3; ++j) {
+    const std::string what = j == 2 ? "p (mean removed)" : norms[j].label;
+    res.items.push_back(tables[j].require_order("observed order of " + what + ", " + pair(last), last, norms[j].bar,
+                                                norms[j].source));
   }
-  std::snprintf(buf, sizeof buf, "n = %d / %d", r[last - 1].n, r[last].n);
-  res.items.push_back({.name = std::string("observed order of ") + cu + ", " + buf,
-                       .kind = Kind::validation,
-                       .measured = order(&MmsResult::e_u, last),
-                       .expected = 1.9,
-                       .compare = Compare::above,
-                       .source = "issue 3: spatial order >= 1.9 in L2 for u"});
-  res.items.push_back({.name = std::string("observed order of ") + cv + ", " + buf,
-                       .kind = Kind::validation,
-                       .measured = order(&MmsResult::e_v, last),
-                       .expected = 1.9,
-                       .compare = Compare::above,
-                       .source = "issue 3: spatial order >= 1.9 in L2 for u"});
-  res.items.push_back({.name = std::string("observed order of p (mean removed), ") + buf,
-                       .kind = Kind::validation,
-                       .measured = order(&MmsResult::e_p, last),
-                       .expected = 1.8,
-                       .compare = Compare::above,
-                       .source = "issue 3: spatial order >= 1.8 in L2 for p"});
   double worst = 0;
   bool all_converged = true;
   for (const MmsResult& m : r) {

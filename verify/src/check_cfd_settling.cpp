@@ -54,6 +54,7 @@
 #include "bouncekit/cfd/simple.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/verify/check.hpp"
+#include "bouncekit/verify/convergence.hpp"
 
 namespace bouncekit::verify {
 namespace {
@@ -111,20 +112,6 @@ SettlingRun run_settling(const std::string& file, int per_d, bool scale_dt) {
   r.t_end = s.t;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
-}
-
-// Observed order from three grids h1 > h2 > h3 (any ratios): solves
-// (R2 - R1) / (R3 - R2) = (h1^p - h2^p) / (h2^p - h3^p) for p by bisection.
-double observed_order3(double h1, double h2, double h3, double r1, double r2, double r3) {
-  const double target = (r2 - r1) / (r3 - r2);
-  auto f = [&](double q) { return (std::pow(h1, q) - std::pow(h2, q)) / (std::pow(h2, q) - std::pow(h3, q)) - target; };
-  double lo = 0.1, hi = 6.0;
-  if (!(f(lo) * f(hi) < 0)) return NAN;  // not monotone convergence
-  for (int k = 0; k < 100; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (f(lo) * f(mid) <= 0 ? hi : lo) = mid;
-  }
-  return 0.5 * (lo + hi);
 }
 
 }  // namespace
@@ -207,19 +194,19 @@ CheckResult check_cfd_settling_cylinder(const CheckContext& ctx) {
       dat += "\n\n";
     }
     if (runs.size() >= 2) {
+      ConvergenceTable table;  // d/h and Re_max
+      for (const SettlingRun& r : runs) table.add(r.per_d, r.re_max);
       const SettlingRun& c1 = runs[runs.size() - 2];
       const SettlingRun& c2 = runs.back();
       double order = 1.0;  // the DLM body's half-cell inflation: first order
       if (runs.size() >= 3) {
-        const SettlingRun& c0 = runs[runs.size() - 3];
-        order = observed_order3(1.0 / c0.per_d, 1.0 / c1.per_d, 1.0 / c2.per_d, c0.re_max, c1.re_max, c2.re_max);
+        order = table.order_from_three(table.finest());
         res.items.push_back({.name = tag + "observed order of Re_max in h",
                              .measured = order,
                              .note = "from the three finest grids"});
         if (!std::isfinite(order)) order = 1.0;
       }
-      const double ratio = double(c2.per_d) / c1.per_d;
-      const double rich = c2.re_max + (c2.re_max - c1.re_max) / (std::pow(ratio, order) - 1);
+      const double rich = table.richardson(order);
       std::snprintf(buf, sizeof buf, "Richardson Re_max from d/h %d and %d (order %.3g)", c1.per_d, c2.per_d, order);
       res.items.push_back({.name = tag + buf,
                            .measured = rich,

@@ -70,18 +70,15 @@ constexpr double kHold = 0.3;  // [s] the no-rebound window after the contact
 CheckResult check_cfd_singh2003(const CheckContext& ctx) {
   const fs::path base = ctx.run_root("cfd-singh2003");
   std::vector<PairRun> runs;
-  runs.push_back(run_pair("singh2003", "base", {{}, ctx.full ? 4.0 : 1.0}, base / "base"));
+  const std::string name = "singh2003";
+  runs.push_back(run_pair(name, "base", CaseVariant{}.until(ctx.full ? 4.0 : 1.0), base / "base"));
   if (ctx.full) {
-    runs.push_back(run_pair("singh2003", "h_min = 3.7% d", {{{"\nh_min = 2e-5\n", "\nh_min = 0.0074\n"}}, 4.0}, base / "rough"));
-    runs.push_back(run_pair("singh2003", "offset 0.5% d", {{{"\nx = 1.0\ny = 2.8\n", "\nx = 1.001\ny = 2.8\n"}}, 4.0}, base / "offset"));
-    runs.push_back(run_pair("singh2003", "h = 0.01, dt 0.0025",
-                             {{{"fine = 0.014,", "fine = 0.01,"}, {"fine = 0.014,", "fine = 0.01,"},
-                               {"\ndt = 0.0035\n", "\ndt = 0.0025\n"}},
-                              0.6},
-                             base / "fine"));
+    runs.push_back(run_pair(name, "h_min = 3.7% d", CaseVariant{}.set("collision.h_min", 0.0074).until(4.0), base / "rough"));
+    runs.push_back(run_pair(name, "offset 0.5% d", CaseVariant{}.set("particle[1].x", 1.001).until(4.0), base / "offset"));
+    runs.push_back(run_pair(name, "h = 0.01, dt 0.0025",
+                            CaseVariant{}.set_fine_cell(0.014, 0.01).set("time.dt", 0.0025).until(0.6), base / "fine"));
     // Singh et al.'s own curves are for mu = 0.05 (the paper, section 5.2): the St it quotes may be theirs.
-    runs.push_back(run_pair("singh2003", "mu = 0.05", {{{"\nviscosity = 0.08\n", "\nviscosity = 0.05\n"}}, 0.6},
-                            base / "mu005"));
+    runs.push_back(run_pair(name, "mu = 0.05", CaseVariant{}.set("fluid.viscosity", 0.05).until(0.6), base / "mu005"));
   }
   const PairRun& r = runs.front();
   CheckResult res;

@@ -47,6 +47,7 @@
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/brenner.hpp"
 #include "bouncekit/verify/check.hpp"
+#include "bouncekit/verify/convergence.hpp"
 
 namespace bouncekit::verify {
 namespace {
@@ -150,12 +151,13 @@ Grid wall_grid(double gap, double h) {
               make_refined_axis(0.0, kWallR, 0.0, 3.0, h, kWallCoarse, kWallGrowth), Geometry::axisymmetric);
 }
 
-// Richardson extrapolation of a first-order quantity from h and h/2.
-double richardson(double coarse, double fine) { return 2 * fine - coarse; }
-// Observed order from three values would need a third grid; from two values
-// and the exact answer: p = log2(e(h) / e(h/2)).
-double observed_order(double coarse, double fine, double exact) {
-  return std::log2(std::abs(coarse - exact) / std::abs(fine - exact));
+// The first-order Richardson value from h and h/2 (the DLM body's half-cell
+// inflation makes the error O(h/a)).
+double richardson(double coarse, double fine) {
+  ConvergenceTable t;
+  t.add(1, coarse);
+  t.add(2, fine);
+  return t.richardson(1.0);
 }
 
 }  // namespace
@@ -198,9 +200,12 @@ CheckResult check_cfd_stokes_tube(const CheckContext& ctx) {
                          .compare = Compare::rel,
                          .source = why_raw});
   }
+  ConvergenceTable table;  // a/h and K
+  table.set_exact(K);
+  for (const Solve& s : runs) table.add(1.0 / s.h, s.ratio);
   const Solve& f2 = runs.back();
   const Solve& f1 = runs.size() > 1 ? runs[runs.size() - 2] : runs.back();
-  const double rich = runs.size() > 1 ? richardson(f1.ratio, f2.ratio) : f2.ratio;
+  const double rich = runs.size() > 1 ? table.richardson(1.0) : f2.ratio;
   if (runs.size() > 1) {
     std::snprintf(buf, sizeof buf, "Richardson 2 K(a/h = %g) - K(a/h = %g), over K_Haberman-Sayre", 1.0 / f2.h, 1.0 / f1.h);
     res.items.push_back({.name = buf,
@@ -210,9 +215,8 @@ CheckResult check_cfd_stokes_tube(const CheckContext& ctx) {
                          .tolerance = 0.03,
                          .compare = Compare::rel,
                          .source = "issue 3: 3%; first-order extrapolation of the two finest grids"});
-    res.items.push_back({.name = "observed order of the drag error (two finest grids, against Haberman-Sayre)",
-                         .measured = observed_order(f1.ratio, f2.ratio, K),
-                         .note = "log2 of the error ratio; 1 expected for the phi > 0 rigid region"});
+    res.items.push_back(table.report_order("observed order of the drag error (two finest grids, against Haberman-Sayre)",
+                                           table.finest(), "log2 of the error ratio; 1 expected for the phi > 0 rigid region"));
     res.items.push_back({.name = "Richardson value over Bohlin's K",
                          .measured = rich / Kb,
                          .note = "Bohlin 1960 (series), for comparison"});

@@ -51,7 +51,7 @@ namespace fs = std::filesystem;
 
 constexpr int kFileGrid = 16;        // d/h of the case file
 constexpr double kFileFine = 0.0625;  // its smallest cell (= 1/16 d)
-constexpr const char* kFileDt = "0.0125";
+constexpr double kFileDt = 0.0125;
 constexpr int kFirstFrame = -1, kLastFrame = 5;  // Fig. 24 (a)-(g): t - t_c = k tau'
 constexpr double kHminOverD = 9.2e-4;            // Fig. 24: h_min = 9.2 um, d taken as 1 cm
 constexpr double kStreakR = 1.1;                 // [a] the streakline's release point, at the equator
@@ -75,10 +75,11 @@ struct VortexRun {
 // VTK into dir/frames if vtk.
 VortexRun run_vortex(int per_d, double t_end, const fs::path& dir, bool vtk) {
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "vortex-eames-dalziel.toml";
-  CaseVariant v{scale_grid_and_step(kFileFine, kFileDt, double(kFileGrid) / per_d), t_end};
+  CaseVariant v;
+  v.scale_grid_and_step(kFileFine, kFileDt, double(kFileGrid) / per_d).until(t_end);
   // The check writes VTK at the frame times itself; the file's every-d/U fields are for `bouncekit cfd`.
-  v.replace.emplace_back("\nvtk = 80\n", "\nvtk = 0\n");
-  const cfd::CfdCase c = load_case_variant(file, v, dir);
+  v.set("output.vtk", 0);
+  const cfd::CfdCase c = v.load(file, dir);
   if (c.particles.size() != 1 || c.particles[0].motion != cfd::Motion::prescribed || !(c.particles[0].u1 < 0) ||
       !std::isfinite(c.particles[0].stop_time))
     throw InputError(file.string() + ": the check needs one prescribed sphere moving towards -z with a stop_time");

@@ -53,7 +53,7 @@ namespace fs = std::filesystem;
 
 constexpr int kFileGrid = 8;         // d/h of the case file (the quick grid)
 constexpr double kFileFine = 0.125;  // its smallest cell (= 1/8 d)
-constexpr const char* kFileDt = "0.01";
+constexpr double kFileDt = 0.01;
 constexpr double kReContact = 865;   // the paper: Re at the collision
 constexpr double kHminOverD = 9.8e-4;  // Figs. 25-26: h_min = 9.8 um, d taken as 1 cm
 constexpr double kBeforeGap = 0.5;     // [d] frame (a): the first step with the gap at most this
@@ -86,11 +86,12 @@ std::string e_name(double e_dc) { return "e_dc_" + fmt_g(e_dc); }
 // The case with d/h = per_d (dt scaled with h) and e_dc, to t_end (NaN: the file's).
 cfd::CfdCase load_fall(int per_d, double e_dc, double t_end, const fs::path& dir) {
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "vortex-falling.toml";
-  CaseVariant v{scale_grid_and_step(kFileFine, kFileDt, double(kFileGrid) / per_d), t_end};
-  v.replace.emplace_back("\ne_dc = 0.0", "\ne_dc = " + fmt_g(e_dc));
+  CaseVariant v;
+  v.scale_grid_and_step(kFileFine, kFileDt, double(kFileGrid) / per_d).until(t_end);
+  v.set("collision.e_dc", as_written(e_dc, 8));
   // The check writes VTK at the frame times itself; the file's every-tau' fields are for `bouncekit cfd`.
-  v.replace.emplace_back("\nvtk = 100\n", "\nvtk = 0\n");
-  cfd::CfdCase c = load_case_variant(file, v, dir);
+  v.set("output.vtk", 0);
+  cfd::CfdCase c = v.load(file, dir);
   if (c.particles.size() != 1 || c.particles[0].motion != cfd::Motion::free || !(c.particles[0].u1 < 0) ||
       !c.simple.collision.enabled || !(c.gravity1 < 0))
     throw InputError(file.string() + ": the check needs one free sphere released towards the wall z = 0, gravity "

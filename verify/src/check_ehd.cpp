@@ -10,6 +10,7 @@
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/ehd.hpp"
 #include "bouncekit/verify/check.hpp"
+#include "bouncekit/verify/convergence.hpp"
 
 namespace bouncekit::verify {
 using namespace bouncekit::reduced;
@@ -179,9 +180,12 @@ CheckResult check_ehd_convergence(const CheckContext&) {
                        .tolerance = 1e-2,
                        .compare = Compare::rel,
                        .source = "grid study: mesh independence to 1% (issue 5)"});
-  const double order = std::log(std::abs(e60 - e120) / std::abs(e120 - e240)) / std::log(2.0);
+  ConvergenceTable grids;
+  grids.add(60, e60);
+  grids.add(120, e120);
+  grids.add(240, e240);
   res.items.push_back({.name = "observed order of e in n",
-                       .measured = order,
+                       .measured = grids.order_from_three(grids.finest()),
                        .note = "finite volumes + piecewise-linear Boussinesq: ~2 expected"});
   res.items.push_back({.name = "e, n = 120, rtol 1e-6",
                        .kind = Kind::validation,

@@ -53,19 +53,18 @@ namespace {
 
 constexpr cfd::FilmModel kDefault = cfd::FilmModel::lubrication;  // the default film model (cfd/film.hpp)
 
-// The two fine-grid lines and the dt line of each Gondret file, as written.
+// Each Gondret file's smallest cell (both axes) and step.
 struct GondretCase {
   const char* name;  // gondret-stNN
-  double fine0;
-  const char* dt0;
+  double fine0, dt0;
 };
 
 const GondretCase* gondret_case(const std::string& name) {
-  static const GondretCase cases[] = {{"gondret-st27", 0.000375, "0.00018"},
-                                      {"gondret-st100", 0.00025, "0.000108"},
-                                      {"gondret-st152", 0.0001875, "8e-05"},
-                                      {"gondret-st192", 0.000375, "0.000126"},
-                                      {"gondret-st742", 0.0003125, "9.1e-05"}};
+  static const GondretCase cases[] = {{"gondret-st27", 0.000375, 0.00018},
+                                      {"gondret-st100", 0.00025, 0.000108},
+                                      {"gondret-st152", 0.0001875, 8e-05},
+                                      {"gondret-st192", 0.000375, 0.000126},
+                                      {"gondret-st742", 0.0003125, 9.1e-05}};
   for (const GondretCase& c : cases)
     if (name == c.name) return &c;
   throw InputError("exp-gondret: no case " + name);
@@ -224,12 +223,10 @@ CheckResult check_exp_critical_st(const CheckContext& ctx) {
     }
     const double mu = std::exp(0.5 * (lo + hi)), V = terminal_speed(a, rho_p, rho_f, mu, g);
     CaseVariant v;
-    v.replace = {{"\nviscosity = 0.1\n", "\nviscosity = " + fmt_g(mu, 10) + "\n"},
-                 {"\nu = -0.5181\n", "\nu = " + fmt_g(-V, 10) + "\n"},
-                 {"\ndt = 0.00018\n", "\ndt = " + fmt_g(dt_file * u_file / V, 6) + "\n"},
-                 {"\nt_end = 0.16\n", "\nt_end = " + fmt_g(0.16 * u_file / V, 6) + "\n"}};
+    v.set("fluid.viscosity", as_written(mu, 10)).set("particle[0].u", as_written(-V, 10));
+    v.set("time.dt", as_written(dt_file * u_file / V, 6)).set("time.t_end", as_written(0.16 * u_file / V, 6));
     const fs::path dir = base / ("St_" + fmt_g(St));
-    cfd::CfdCase c = load_case_variant(file, v, dir);
+    cfd::CfdCase c = v.load(file, dir);
     cfd::FilmSettings film;
     film.model = kDefault;
     cfd::set_film(c, film);
@@ -280,7 +277,7 @@ struct TenCate {
 CheckResult check_tencate(const CheckContext& ctx, const TenCate& tc) {
   const fs::path base = ctx.run_root("exp-" + std::string(tc.name));
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / (std::string(tc.name) + ".toml");
-  cfd::CfdCase c = load_case_variant(file, {}, base);
+  cfd::CfdCase c = CaseVariant{}.load(file, base);
   cfd::FilmSettings film;
   film.model = kDefault;
   cfd::set_film(c, film);

@@ -26,8 +26,8 @@ std::string FilmRun::label() const { return cfd::to_string(spec.model) + ", d/h 
 
 FilmRun run_film_case(const FilmRunSpec& spec, const fs::path& dir) {
   CaseVariant v;
-  if (spec.scale != 1) v.replace = scale_grid_and_step(spec.fine0, spec.dt0, spec.scale);
-  cfd::CfdCase c = load_case_variant(spec.file, v, dir);
+  if (spec.scale != 1) v.scale_grid_and_step(spec.fine0, spec.dt0, spec.scale);
+  cfd::CfdCase c = v.load(spec.file, dir);
   cfd::FilmSettings film;
   film.model = spec.model;
   if (spec.model == cfd::FilmModel::ehd) {

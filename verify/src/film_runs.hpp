@@ -19,10 +19,9 @@ struct FilmRunSpec {
   std::filesystem::path file;  // a case file of verify/cases/
   cfd::FilmModel model = cfd::FilmModel::lubrication;
   // The grid and step relative to the file's (0.5: twice as fine), scaled
-  // through its "fine = " lines (fine0) and "dt = " line (dt0, as written).
+  // through its refined axes' fine (the file's fine0) and its dt (dt0).
   double scale = 1;
-  double fine0 = 0;
-  std::string dt0;
+  double fine0 = 0, dt0 = 0;
   // Stop once the first rebound's apex is passed (e_out needs no more).
   bool first_rebound_only = true;
   // For "ehd": the particle and wall materials (data/materials.csv).
