@@ -1,17 +1,10 @@
-# The one executable, build/bouncekit, with its subcommands.
-add_library(bouncekit_app
-  commands.cpp
-  cmd_reduced.cpp
-  cmd_sweep.cpp
-  cmd_verify.cpp
-  cmd_inverse.cpp
-  cmd_ehd.cpp
-  cmd_cfd.cpp
-  cmd_assess.cpp
-  options.cpp)
-target_include_directories(bouncekit_app PUBLIC .)
-target_link_libraries(bouncekit_app
-  PUBLIC bouncekit_verify bouncekit_reduced bouncekit_cfd bouncekit_core CLI11::CLI11
-  PRIVATE bouncekit_warnings)
-add_executable(bouncekit main.cpp)
-target_link_libraries(bouncekit PRIVATE bouncekit_app bouncekit_warnings)
+# The one executable, build/bouncekit: main.cpp, the subcommand table
+# (commands.cpp), the shared option checks (options.cpp) and one file per
+# subcommand (cmd_<name>.cpp).
+file(GLOB BOUNCEKIT_APP_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(bouncekit main.cpp commands.cpp options.cpp ${BOUNCEKIT_APP_COMMANDS})
+target_include_directories(bouncekit PRIVATE .)
+# bouncekit_verify is an object library (its checks register themselves):
+# linked directly, so that every check is in the executable.
+target_link_libraries(bouncekit
+  PRIVATE bouncekit_verify bouncekit_reduced bouncekit_cfd bouncekit_core CLI11::CLI11 bouncekit_warnings)

@@ -1,5 +1,5 @@
-// `bouncekit reduced` (one bounce run, nondimensional or from a case file) and
-// `bouncekit brenner` (the drag correction at one gap).
+// `bouncekit reduced`: one bounce run of the reduced model, nondimensional or
+// from a case file (the drag correction alone: cmd_brenner.cpp).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -186,29 +186,6 @@ Runner add_reduced(CLI::App& app) {
       if (band)
         std::printf("uncertainty (%s, %d samples): eps median %.6f, 95%% interval [%.6f, %.6f]\n",
                     o->uncertainty.c_str(), band->eps.samples, band->eps.median, band->eps.lo, band->eps.hi);
-    }
-    return 0;
-  };
-}
-
-Runner add_brenner(CLI::App& app) {
-  auto gap = std::make_shared<double>(NAN);
-  auto json = std::make_shared<bool>(false);
-  auto* cmd = app.add_subcommand("brenner", "drag correction lambda(h) of a sphere moving normal to a wall (eq 5.6)");
-  cmd->add_option("--gap", *gap, "gap between sphere surface and wall, in units of a, [1e-14, 1e6]")
-      ->required()->check(real_in(1e-14, 1e6));
-  cmd->add_flag("--json", *json, "print one JSON object");
-  return [gap, json] {
-    const BrennerValue v = brenner(*gap);
-    if (*json) {
-      nlohmann::json j{{"gap", *gap}, {"lambda", v.lambda}, {"asymptote", v.asymptote}, {"terms", v.terms},
-                       {"far_field", brenner_far_field(*gap)}};
-      std::cout << j.dump(2) << "\n";
-    } else {
-      std::printf("gap/a       = %.10g\nlambda      = %.15g  (%s)\nasymptote   = %.15g  (a/h - ln(h/a)/5 + 0.97128)\n"
-                  "far field   = %.15g  (1 + 9/8 a/(a+h))\n",
-                  *gap, v.lambda, v.terms ? ("series, " + std::to_string(v.terms) + " terms").c_str() : "asymptote",
-                  v.asymptote, brenner_far_field(*gap));
     }
     return 0;
   };

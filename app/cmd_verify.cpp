@@ -1,4 +1,4 @@
-// `bouncekit verify` and `bouncekit report`.
+// `bouncekit verify [NAMES]`: the checks, printed or as JSON / JUnit (the report: cmd_report.cpp).
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>  // mkdtemp (POSIX)
@@ -21,8 +21,6 @@
 namespace bouncekit::app {
 
 namespace {
-int default_jobs() { return int(std::max(1u, std::thread::hardware_concurrency())); }
-
 // A fresh directory for this process's check runs (two verify processes
 // sharing one wrote into each other's runs). An unusable TMPDIR is an output error.
 std::filesystem::path make_scratch_dir() {
@@ -107,22 +105,6 @@ Runner add_verify(CLI::App& app) {
       if (kept) std::printf("the checks' runs are in %s\n", ctx.scratch_dir.c_str());
       std::printf("%s: %zu check(s). %s\n", ok ? "ALL PASS" : "SOME FAILED", results.size(), tally.sentence().c_str());
     }
-    return ok ? 0 : 1;
-  };
-}
-
-Runner add_report(CLI::App& app) {
-  auto o = std::make_shared<verify::ReportOptions>();
-  o->jobs = default_jobs();
-  auto* cmd = app.add_subcommand("report", "validation report: every check, the sweep figures, versions (index.md/html)");
-  cmd->add_option("--out", o->out, "output directory")->required()->check(non_empty_path());
-  cmd->add_flag("--full", o->full, "paper-resolution sweeps (slower)");
-  cmd->add_option("--jobs", o->jobs, "worker threads")->check(integer_in(1, 256));
-  return [o] {
-    check_output_dir(o->out, "--out");
-    const verify::Tally t = verify::write_report(*o);
-    const bool ok = t.ok();
-    std::printf("report: %s/index.html and index.md written. %s\n", o->out.c_str(), t.sentence().c_str());
     return ok ? 0 : 1;
   };
 }

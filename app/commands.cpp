@@ -1,6 +1,8 @@
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <iostream>
+#include <thread>
 #include <vector>
 
 #include "bouncekit/error.hpp"
@@ -9,6 +11,8 @@
 #include "commands.hpp"
 
 namespace bouncekit::app {
+
+int default_jobs() { return int(std::max(1u, std::thread::hardware_concurrency())); }
 
 int run(int argc, char** argv) {
   gsl::init();

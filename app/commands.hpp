@@ -9,6 +9,9 @@ namespace bouncekit::app {
 
 using Runner = std::function<int()>;
 
+// Worker threads by default: every hardware thread.
+int default_jobs();
+
 Runner add_reduced(CLI::App& app);
 Runner add_brenner(CLI::App& app);
 Runner add_sweep(CLI::App& app, const std::string& command_line);

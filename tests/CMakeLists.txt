@@ -54,6 +54,9 @@ bouncekit_test(unit.bounce_measures SOURCE unit/test_bounce_measures.cpp LABELS 
 bouncekit_test(unit.cfd_vtk SOURCE unit/test_cfd_vtk.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_time_order SOURCE unit/test_cfd_time_order.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_case SOURCE unit/test_cfd_case.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
+# docs/input.md against the keys the case-file parsers accept.
+bouncekit_test(unit.input_doc SOURCE unit/test_input_doc.cpp LABELS unit LIBS bouncekit_cfd bouncekit_reduced bouncekit_core)
+target_compile_definitions(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE BOUNCEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bouncekit_test(unit.cfd_film SOURCE unit/test_cfd_film.cpp LABELS unit LIBS bouncekit_cfd bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.cfd_case_grid SOURCE unit/test_cfd_case_grid.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_pressure SOURCE unit/test_cfd_pressure.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)

@@ -189,6 +189,24 @@ toml::table parse_toml_text(const std::string& text, const fs::path& path) {
   return doc;
 }
 
+namespace {
+thread_local AcceptedKeyObserver accepted_key_observer;
+
+// "particle[2].radius" -> "particle.radius"
+std::string without_indices(const std::string& path) {
+  std::string out;
+  bool in_index = false;
+  for (char ch : path) {
+    if (ch == '[') in_index = true;
+    if (!in_index) out += ch;
+    if (ch == ']') in_index = false;
+  }
+  return out;
+}
+}  // namespace
+
+void set_accepted_key_observer(AcceptedKeyObserver observer) { accepted_key_observer = std::move(observer); }
+
 TomlReader::TomlReader(const toml::table& table, fs::path file, std::string prefix)
     : table_(table), file_(std::move(file)), prefix_(std::move(prefix)) {}
 
@@ -302,6 +320,8 @@ std::string TomlReader::text(const std::string& key) {
 }
 
 void TomlReader::reject_unknown_keys() const {
+  if (accepted_key_observer)
+    for (const std::string& key : used_) accepted_key_observer(without_indices(prefix_ + key));
   for (const auto& [k, node] : table_) {
     const std::string key(k.str());
     if (!used_.count(key))

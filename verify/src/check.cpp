@@ -5,6 +5,8 @@
 #include <chrono>
 #include <exception>
 #include <numeric>
+#include <stdexcept>
+#include <tuple>
 #include <thread>
 #include <cmath>
 #include <cstdio>
@@ -235,109 +237,69 @@ FigureRef draw_figure(const CheckContext& ctx, const std::string& data_file, con
   return {std::filesystem::relative(fig.png, ctx.report_dir).string(), caption, r.made, r.message};
 }
 
+FigureRef draw_time_series(const CheckContext& ctx, const TimeSeriesFigure& fig, const std::vector<TimeSeriesRun>& runs,
+                           const std::string& caption) {
+  std::string dat = "# bouncekit verify " + fig.header + "\n";
+  char buf[40];
+  for (const TimeSeriesRun& r : runs) {
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.8g", r.t[k]);
+      dat += buf;
+      for (const std::vector<double>& y : r.y) {
+        std::snprintf(buf, sizeof buf, ",%.8g", y.at(k));
+        dat += buf;
+      }
+      dat += "\n";
+    }
+    dat += "\n\n";
+  }
+  Figure f;
+  f.title = fig.title;
+  f.xlabel = fig.xlabel;
+  f.ylabel = fig.ylabels.at(0);
+  f.multiplot_two_rows = fig.ylabels.size() == 2;
+  if (f.multiplot_two_rows) f.ylabel2 = fig.ylabels[1];
+  f.size = fig.size;
+  f.key = fig.key;
+  f.preamble = {"set datafile separator ','"};
+  for (std::size_t q = 0; q < fig.ylabels.size(); ++q)
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      f.series.push_back({fig.stem + ".dat", "1:" + std::to_string(q + 2), runs[k].label, "lines lw 2",
+                          "index " + std::to_string(k)});
+      if (f.multiplot_two_rows) f.panel_of.push_back(int(q));
+    }
+  return draw_figure(ctx, fig.stem + ".dat", dat, fig.stem + ".png", f, caption);
+}
+
+namespace {
+struct Registered {
+  Check check;
+  std::string file;
+  unsigned line = 0;
+};
+// Filled during static initialisation (a function-local static: no order
+// fiasco), read after main() has started.
+std::vector<Registered>& registry() {
+  static std::vector<Registered> r;
+  return r;
+}
+}  // namespace
+
+CheckRegistration::CheckRegistration(Check c, std::source_location where) {
+  for (const Registered& r : registry())
+    if (r.check.name == c.name)
+      throw std::logic_error("verify: check '" + c.name + "' registered twice (" + r.file + ", " + where.file_name() + ")");
+  registry().push_back({std::move(c), where.file_name(), unsigned(where.line())});
+}
+
 const std::vector<Check>& all_checks() {
   static const std::vector<Check> checks = [] {
-    std::vector<Check> v{
-      {"brenner", "Brenner's drag series (eq 5.6) against its limits and a table", check_brenner},
-      {"added-mass", "Added-mass fit (eq 5.4) against Milne-Thomson's form", check_added_mass},
-      {"roughness-log", "Slope of eps against ln h_min is inversely proportional to St (§5.3)", check_roughness_log},
-      {"legendre", "Legendre's correlation eps/e_dc = exp(-beta/St*) fitted to the model (eq 5.3)", check_legendre},
-      {"added-mass-exact", "Exact image-series added mass against the fit (eq 5.4) and Milne-Thomson", check_added_mass_exact},
-      {"history-startup", "Basset start-up of a released sphere against the closed form", check_history_startup},
-      {"history-kernel", "Exponential-sum approximation of the history kernel", check_history_kernel},
-      {"history-roughness", "Fig. 23 with and without the history force: intercept shift", check_history_roughness},
-      {"infer-roughness", "Roughness inferred from eps, and Monte-Carlo bands, against known answers",
-       check_infer_roughness},
-      {"ehd-rigid-limit", "EHD film: rigid limit recovers the lubrication force 6 pi mu R^2 V/x", check_ehd_rigid_limit},
-      {"ehd-threshold", "EHD collision: critical St for rebound (Davis et al. 1986) and e(St) -> 1", check_ehd_threshold},
-      {"ehd-convergence", "EHD collision: e independent of grid, tolerance and outer radius to 1%", check_ehd_convergence},
-      {"ehd-energy", "EHD collision: kinetic energy in = out + dissipated + elastic", check_ehd_energy},
-      {"cfd-cavity-re100", "Lid-driven cavity Re 100 against Ghia et al. 1982 (CFD core)", check_cfd_cavity_re100},
-      {"cfd-cavity-re1000", "Lid-driven cavity Re 1000 against Ghia et al. 1982 (CFD core)", check_cfd_cavity_re1000},
-      {"cfd-settling-cylinder", "Settling disc in a closed channel, Re_max 17 and 500 (Glowinski et al. 2001; DLM)",
-       check_cfd_settling_cylinder},
-      {"cfd-mms-planar", "Order of accuracy, manufactured planar Stokes flow in a periodic channel (CFD core)",
-       check_cfd_mms_planar},
-      {"cfd-mms-axi", "Order of accuracy, manufactured axisymmetric Stokes flow in a periodic pipe (CFD core)",
-       check_cfd_mms_axi},
-      {"cfd-cylinder-re20", "Fixed cylinder Re 20: C_D against Dennis & Chang 1970 (CFD core, DLM body held still)",
-       check_cfd_cylinder_re20},
-      {"cfd-cylinder-re40", "Fixed cylinder Re 40: C_D and recirculation length against Dennis & Chang 1970 (CFD core, DLM)",
-       check_cfd_cylinder_re40},
-      {"cfd-stokes-tube", "Stokes drag of a sphere in a tube against Haberman-Sayre 1958 (CFD core, DLM)",
-       check_cfd_stokes_tube},
-      {"cfd-sphere-wall-drag", "Sphere approaching a wall at Re << 1: drag against Brenner's lambda(h) (CFD core, DLM)",
-       check_cfd_sphere_wall_drag},
-      {"cfd-feng-sedimentation", "Cylinder sedimenting in a vertical channel: centreline migration, free against held drag, terminal Re against 6.28 (DLM, moving domain)",
-       check_cfd_feng_sedimentation},
-      {"cfd-sphere-wall-bounce", "Steel sphere bouncing on a wall in oil: contact caught at h_min, the jump, approach Re and St against the paper (§4, §5.3, Fig. 12)",
-       check_cfd_sphere_wall_bounce},
-      {"cfd-bounce-roughness", "Sphere bouncing on a wall at St 58 and 301: eps(1 ms) against h_min 0.3-77 um, and Re 35 against Re 162 at St 301 (§5.3, Fig. 13)",
-       check_cfd_bounce_roughness},
-      {"cfd-bounce-stokes", "Sphere bouncing on a wall, St 15-301 (viscosity swept) at three roughness heights: eps(1 ms) against St, beta against Legendre's 35 (§5.3, Figs. 19-21)",
-       check_cfd_bounce_stokes},
-      {"cfd-dkt-uhlmann", "Two discs drafting, kissing and tumbling in a closed box against Uhlmann 2005, Fig. 6 (§4, §5.2)",
-       check_cfd_dkt_uhlmann},
-      {"cfd-singh2003", "Two discs settling at Re ~ 10 (Singh et al. 2003 setup): Re_max, the contact, no rebound (§4, §5.2)",
-       check_cfd_singh2003},
-      {"cfd-vs-reduced-lowre", "Sphere bouncing on a wall at Re 0.3 with a resolved roughness: CFD eps against the reduced model (eq 5.5) within 10%",
-       check_cfd_vs_reduced_lowre},
-      {"cfd-roughness-slope", "Slope of eps against ln h_min from a CFD sweep (Re 0.3, resolved roughness) beside the reduced model's (§5.3)",
-       check_cfd_roughness_slope},
-      {"cfd-legendre-beta", "beta of eq 5.3 fitted to a CFD e(St*) (Re 0.3, h_min 0.25 a) beside the model's and 35 (§5.3)",
-       check_cfd_legendre_beta},
-      {"cfd-dkt-glowinski", "Two discs drafting, kissing and tumbling on a moving domain: Re_max 470, impact St 18, the contact (§4, §5.2, Figs. 4-8)",
-       check_cfd_dkt_glowinski},
-      {"cfd-vortex-eames-dalziel", "Sphere at constant speed stopping at a wall, Re 850: the contact, the secondary vortex ring, the primary ring along the wall (§5.4, Fig. 24)",
-       check_cfd_vortex_eames_dalziel},
-      {"cfd-vortex-falling", "Sphere falling under gravity onto a wall, Re 865, e_dc 0, 0.5, 1: Re at the contact, the jump, the rebound, the secondary vortex ring (§5.4, Figs. 25-26)",
-       check_cfd_vortex_falling},
-      {"film-lowre-lubrication", "The lubrication film model at a roughness below a cell, Re 0.3: eps against the reduced model within 5% (issue 24)",
-       check_film_lowre_lubrication},
-      {"film-rigid-limit", "The ehd film model with E = 1e13 (nearly rigid) against the lubrication model within 1% (issue 24)",
-       check_film_rigid_limit},
-      {"film-lowre-ehd", "The ehd film model at Re 0.3 against bouncekit ehd (Davis, Serayssol & Hinch 1986) at the same St and elasticity: e within 5% (issue 24)",
-       check_film_lowre_ehd},
-      {"film-mesh", "The default film model's e_out independent of the mesh: Gondret St 27 (and St 152 with --full) within 3% (issue 24)",
-       check_film_mesh},
-      {"exp-gondret-st27", "Gondret et al. 2002, St 27: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
-       check_exp_gondret_st27},
-      {"exp-gondret-st100", "Gondret et al. 2002, St 100: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
-       check_exp_gondret_st100},
-      {"exp-gondret-st152", "Gondret et al. 2002, St 152: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
-       check_exp_gondret_st152},
-      {"exp-gondret-st192", "Gondret et al. 2002, St 192: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
-       check_exp_gondret_st192},
-      {"exp-gondret-st742", "Gondret et al. 2002, St 742: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
-       check_exp_gondret_st742},
-      {"exp-critical-st", "The steel sphere's critical St for rebound, its impact speed swept, against 5-15 (issue 24)",
-       check_exp_critical_st},
-      {"exp-tencate-e1", "ten Cate et al. 2002 E1 (Re 1.5): peak settling Re against Table 1, at rest on the bottom",
-       check_exp_tencate_e1},
-      {"exp-tencate-e2", "ten Cate et al. 2002 E2 (Re 4.1): peak settling Re against Table 1, at rest on the bottom",
-       check_exp_tencate_e2},
-      {"exp-tencate-e3", "ten Cate et al. 2002 E3 (Re 11.6): peak settling Re against Table 1, at rest on the bottom",
-       check_exp_tencate_e3},
-      {"exp-tencate-e4", "ten Cate et al. 2002 E4 (Re 31.9): peak settling Re against Table 1, at rest on the bottom",
-       check_exp_tencate_e4},
-    };
-    // Quick-mode seconds on one core, measured in a report (2026-12-16, two
-    // workers; cfd-dkt-glowinski alone 2026-12-18, 34 s): the order of
-    // run_checks on several workers.
-    const std::pair<const char*, double> cost[] = {
-        {"cfd-settling-cylinder", 100}, {"cfd-sphere-wall-drag", 100}, {"cfd-feng-sedimentation", 30},
-        {"cfd-cylinder-re20", 45},      {"cfd-cylinder-re40", 37},    {"cfd-cavity-re1000", 4},
-        {"cfd-cavity-re100", 7},        {"infer-roughness", 8},       {"ehd-convergence", 4},
-        {"cfd-sphere-wall-bounce", 25}, {"cfd-bounce-roughness", 61}, {"cfd-bounce-stokes", 19},
-        {"cfd-dkt-uhlmann", 90},       {"cfd-singh2003", 37},   {"cfd-vs-reduced-lowre", 16}, {"cfd-roughness-slope", 40}, {"cfd-legendre-beta", 30},
-        {"cfd-dkt-glowinski", 45},     {"cfd-vortex-eames-dalziel", 60}, {"cfd-vortex-falling", 46},
-        {"exp-gondret-st27", 30},      {"exp-gondret-st100", 30},     {"exp-gondret-st152", 35},
-        {"exp-gondret-st192", 35},     {"exp-gondret-st742", 40},     {"exp-critical-st", 25},
-        {"film-lowre-lubrication", 15}, {"film-rigid-limit", 15}, {"film-lowre-ehd", 60}, {"film-mesh", 60},
-        {"exp-tencate-e1", 10},        {"exp-tencate-e2", 10},        {"exp-tencate-e3", 10}, {"exp-tencate-e4", 10}};
-    for (Check& c : v)
-      for (const auto& [name, s] : cost)
-        if (c.name == name) c.cost_s = s;
+    std::vector<Registered> r = registry();
+    std::stable_sort(r.begin(), r.end(), [](const Registered& a, const Registered& b) {
+      return std::tie(a.check.area, a.file, a.line) < std::tie(b.check.area, b.file, b.line);
+    });
+    std::vector<Check> v;
+    for (Registered& e : r) v.push_back(std::move(e.check));
     return v;
   }();
   return checks;

@@ -69,4 +69,12 @@ CheckResult check_added_mass(const CheckContext&) {
   return res;
 }
 
+const CheckRegistration kAddedMass{{
+    .name = "added-mass",
+    .title = "Added-mass fit (eq 5.4) against Milne-Thomson's form",
+    .run = check_added_mass,
+    .cost_s = 1,
+    .area = Area::reduced,
+}};
+
 }  // namespace bouncekit::verify

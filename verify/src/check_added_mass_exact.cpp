@@ -184,4 +184,12 @@ CheckResult check_added_mass_exact(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kAddedMassExact{{
+    .name = "added-mass-exact",
+    .title = "Exact image-series added mass against the fit (eq 5.4) and Milne-Thomson",
+    .run = check_added_mass_exact,
+    .cost_s = 1,
+    .area = Area::reduced,
+}};
+
 }  // namespace bouncekit::verify

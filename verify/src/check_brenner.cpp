@@ -131,4 +131,12 @@ CheckResult check_brenner(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kBrenner{{
+    .name = "brenner",
+    .title = "Brenner's drag series (eq 5.6) against its limits and a table",
+    .run = check_brenner,
+    .cost_s = 1,
+    .area = Area::reduced,
+}};
+
 }  // namespace bouncekit::verify

@@ -91,31 +91,15 @@ BounceRun run_bounce(const std::string& name, double fine0, double dt0, int per_
 // h(t) and V(t) of the runs, one data block each, in a two-panel figure (the paper's Fig. 12).
 FigureRef draw_bounce_figure(const CheckContext& ctx, const std::string& stem, const std::string& title,
                              const std::vector<const BounceRun*>& runs, const std::string& caption) {
-  std::string dat = "# bouncekit verify " + stem + ": t [s], h = gap [cm], V [cm/s]; one block per grid\n";
-  char buf[200];
-  for (const BounceRun* r : runs) {
-    for (std::size_t k = 0; k < r->t.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.8g\n", r->t[k], r->h[k], r->v[k]);
-      dat += buf;
-    }
-    dat += "\n\n";
-  }
-  Figure f;
-  f.title = title;
-  f.xlabel = "t [s]";
-  f.ylabel = "h [cm]";
-  f.ylabel2 = "V [cm/s]";
-  f.multiplot_two_rows = true;
-  f.size = "900,800";
-  f.key = "top right";
-  f.preamble = {"set datafile separator ','"};
-  for (int panel = 0; panel < 2; ++panel)
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      f.series.push_back({stem + ".dat", panel == 0 ? "1:2" : "1:3", "CFD, d/h = " + std::to_string(runs[k]->per_d),
-                          "lines lw 2", "index " + std::to_string(k)});
-      f.panel_of.push_back(panel);
-    }
-  return draw_figure(ctx, stem + ".dat", dat, stem + ".png", f, caption);
+  std::vector<TimeSeriesRun> series;
+  for (const BounceRun* r : runs) series.push_back({"CFD, d/h = " + std::to_string(r->per_d), r->t, {r->h, r->v}});
+  return draw_time_series(ctx,
+                          {.stem = stem,
+                           .title = title,
+                           .header = stem + ": t [s], h = gap [cm], V [cm/s]; one block per grid",
+                           .xlabel = "t [s]",
+                           .ylabels = {"h [cm]", "V [cm/s]"}},
+                          series, caption);
 }
 
 }  // namespace
@@ -217,5 +201,13 @@ CheckResult check_cfd_sphere_wall_bounce(const CheckContext& ctx) {
   }
   return res;
 }
+
+const CheckRegistration kCfdSphereWallBounce{{
+    .name = "cfd-sphere-wall-bounce",
+    .title = "Steel sphere bouncing on a wall in oil: contact caught at h_min, the jump, approach Re and St against the paper (§4, §5.3, Fig. 12)",
+    .run = check_cfd_sphere_wall_bounce,
+    .cost_s = 25,
+    .area = Area::collisions,
+}};
 
 }  // namespace bouncekit::verify

@@ -329,4 +329,12 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdBounceRoughness{{
+    .name = "cfd-bounce-roughness",
+    .title = "Sphere bouncing on a wall at St 58 and 301: eps(1 ms) against h_min 0.3-77 um, and Re 35 against Re 162 at St 301 (§5.3, Fig. 13)",
+    .run = check_cfd_bounce_roughness,
+    .cost_s = 61,
+    .area = Area::collisions,
+}};
+
 }  // namespace bouncekit::verify

@@ -202,4 +202,12 @@ CheckResult check_cfd_bounce_stokes(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdBounceStokes{{
+    .name = "cfd-bounce-stokes",
+    .title = "Sphere bouncing on a wall, St 15-301 (viscosity swept) at three roughness heights: eps(1 ms) against St, beta against Legendre's 35 (§5.3, Figs. 19-21)",
+    .run = check_cfd_bounce_stokes,
+    .cost_s = 19,
+    .area = Area::collisions,
+}};
+
 }  // namespace bouncekit::verify

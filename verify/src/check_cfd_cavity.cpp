@@ -108,6 +108,22 @@ CheckResult cavity_check(const CheckContext& ctx, double re, double tol) {
 }  // namespace
 
 CheckResult check_cfd_cavity_re100(const CheckContext& ctx) { return cavity_check(ctx, 100, 0.01); }
+
+const CheckRegistration kCfdCavityRe100{{
+    .name = "cfd-cavity-re100",
+    .title = "Lid-driven cavity Re 100 against Ghia et al. 1982 (CFD core)",
+    .run = check_cfd_cavity_re100,
+    .cost_s = 7,
+    .area = Area::cfd_core,
+}};
 CheckResult check_cfd_cavity_re1000(const CheckContext& ctx) { return cavity_check(ctx, 1000, 0.02); }
+
+const CheckRegistration kCfdCavityRe1000{{
+    .name = "cfd-cavity-re1000",
+    .title = "Lid-driven cavity Re 1000 against Ghia et al. 1982 (CFD core)",
+    .run = check_cfd_cavity_re1000,
+    .cost_s = 4,
+    .area = Area::cfd_core,
+}};
 
 }  // namespace bouncekit::verify

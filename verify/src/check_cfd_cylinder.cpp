@@ -213,6 +213,22 @@ CheckResult cylinder_check(const CheckContext& ctx, int re, double cd_ref) {
 }  // namespace
 
 CheckResult check_cfd_cylinder_re20(const CheckContext& ctx) { return cylinder_check(ctx, 20, 2.05); }
+
+const CheckRegistration kCfdCylinderRe20{{
+    .name = "cfd-cylinder-re20",
+    .title = "Fixed cylinder Re 20: C_D against Dennis & Chang 1970 (CFD core, DLM body held still)",
+    .run = check_cfd_cylinder_re20,
+    .cost_s = 45,
+    .area = Area::cfd_core,
+}};
 CheckResult check_cfd_cylinder_re40(const CheckContext& ctx) { return cylinder_check(ctx, 40, 1.52); }
+
+const CheckRegistration kCfdCylinderRe40{{
+    .name = "cfd-cylinder-re40",
+    .title = "Fixed cylinder Re 40: C_D and recirculation length against Dennis & Chang 1970 (CFD core, DLM)",
+    .run = check_cfd_cylinder_re40,
+    .cost_s = 37,
+    .area = Area::cfd_core,
+}};
 
 }  // namespace bouncekit::verify

@@ -264,4 +264,12 @@ CheckResult check_cfd_dkt_uhlmann(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdDktUhlmann{{
+    .name = "cfd-dkt-uhlmann",
+    .title = "Two discs drafting, kissing and tumbling in a closed box against Uhlmann 2005, Fig. 6 (§4, §5.2)",
+    .run = check_cfd_dkt_uhlmann,
+    .cost_s = 90,
+    .area = Area::collisions,
+}};
+
 }  // namespace bouncekit::verify

@@ -335,4 +335,12 @@ CheckResult check_cfd_feng_sedimentation(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdFengSedimentation{{
+    .name = "cfd-feng-sedimentation",
+    .title = "Cylinder sedimenting in a vertical channel: centreline migration, free against held drag, terminal Re against 6.28 (DLM, moving domain)",
+    .run = check_cfd_feng_sedimentation,
+    .cost_s = 30,
+    .area = Area::cfd_core,
+}};
+
 }  // namespace bouncekit::verify

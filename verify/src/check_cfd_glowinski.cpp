@@ -255,4 +255,12 @@ CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdDktGlowinski{{
+    .name = "cfd-dkt-glowinski",
+    .title = "Two discs drafting, kissing and tumbling on a moving domain: Re_max 470, impact St 18, the contact (§4, §5.2, Figs. 4-8)",
+    .run = check_cfd_dkt_glowinski,
+    .cost_s = 45,
+    .area = Area::collisions,
+}};
+
 }  // namespace bouncekit::verify

@@ -33,14 +33,13 @@
 #include "bouncekit/reduced/sphere_wall.hpp"
 #include "bouncekit/verify/check.hpp"
 #include "case_text.hpp"
-#include "run_once.hpp"
+#include "lowre_run.hpp"
 
 namespace bouncekit::verify {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kStartGap = 3.0;  // gap / a at which the model takes the CFD's state
 constexpr double kEpsTol = 0.10;   // the issue's 10%
 // The sweeps' tolerances on the CFD against the model: the numerical
 // uncertainty of the CFD value only, from the grid and iteration studies of
@@ -61,149 +60,6 @@ constexpr double kBetaTol = 2 * 0.021 + 0.026;
 constexpr const char* kBetaTolReason =
     "the reduced model (eq 5.5), an independent implementation; 6.8%: 2 x the CFD beta's grid change (2.1%, a/h 16 "
     "-> 32) + the outer loop's 2.6% (the numerical terms only)";
-
-// One bounce, in units of a and V_t, time from the start state.
-struct LowReBounce {
-  double St = NAN, St_star = NAN, V_inf = NAN, V_c = NAN, eps = NAN, e_camera = NAN, h_apex = NAN, t_c = NAN;
-  std::vector<double> t, h, U;  // the trajectory from the start state
-};
-
-struct LowReRun {
-  int per_a = 0, max_outer = 0;
-  double dt = 0, seconds = 0, Re = NAN, gap_c = NAN, h_start = NAN, U_start = NAN, t_start = NAN;
-  double St_t = NAN, rho_ratio = NAN, h_min = NAN, e_dc = NAN;
-  LowReBounce cfd, model;
-};
-
-// V(t_c + dt) / |V(t_c - dt)| from a trajectory.
-double camera_coefficient(const std::vector<double>& t, const std::vector<double>& U, double t_c, double dt) {
-  return interpolate_linear(t, U, t_c + dt) / std::abs(interpolate_linear(t, U, t_c - dt));
-}
-
-// The reduced model (eq 5.5) from the CFD's state at the start gap, with roughness h_min / a.
-LowReBounce model_bounce(const LowReRun& r, double h_min) {
-  reduced::SphereWallParams q;
-  q.St_t = r.St_t;
-  q.rho_ratio = r.rho_ratio;
-  q.h_min = h_min;
-  q.e_dc = r.e_dc;
-  q.h0 = r.h_start;
-  q.U0 = r.U_start;
-  q.camera_dt = 1.0;
-  q.record_trajectory = true;
-  q.validate();
-  const reduced::SphereWallResult out = reduced::simulate(q);
-  const reduced::Bounce& b = out.bounces.at(0);
-  LowReBounce M;
-  M.St = b.St;
-  M.St_star = b.St_star;
-  M.V_inf = b.V_inf;
-  M.V_c = b.V_impact;
-  // The jump over V_inf, as for the CFD: the model's b.eps is 0 when the apex
-  // stays within h_min of the contact (its rest rule), which the CFD has not.
-  M.eps = b.V_rebound / b.V_inf;
-  M.e_camera = b.e_camera;
-  M.h_apex = b.h_apex;
-  M.t_c = b.t_contact;
-  for (const auto& pt : out.trajectory) {
-    M.t.push_back(pt.t);
-    M.h.push_back(pt.h);
-    M.U.push_back(pt.U);
-  }
-  return M;
-}
-
-// A variant of the case file: a/h = per_a (dt with h), max_outer iterations
-// per step, and optionally another roughness (h_min / a) or density ratio
-// (the gravity then keeps V_t = 1, so only St changes), and an earlier end.
-struct LowReVariant {
-  int per_a = 16, max_outer = 30;  // the case file's
-  double h_min = NAN, rho_p = NAN, t_end = NAN;
-  cfd::FilmSettings film{};  // the case file's "none" unless set
-};
-
-LowReRun run_lowre_variant(const LowReVariant& w, const fs::path& dir) {
-  const int per_a = w.per_a, max_outer = w.max_outer;
-  const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "vs-reduced-lowre.toml";
-  CaseVariant v;
-  v.scale_grid_and_step(0.0625, 0.05, 16.0 / per_a).set("simple.max_outer", max_outer);
-  v.t_end = w.t_end;
-  if (!std::isnan(w.h_min)) v.set("collision.h_min", as_written(w.h_min, 10));
-  if (!std::isnan(w.rho_p)) {
-    // V_t = 2 (rho_p - rho_f) g a^2 / (9 mu) = 1 with a = 1, mu = 5, rho_f = 1.
-    v.set("particle[0].density", as_written(w.rho_p, 10));
-    v.set("gravity.z", -45.0 / (2 * (w.rho_p - 1)));  // %.17g: exact
-  }
-  LowReRun r;
-  r.per_a = per_a;
-  r.max_outer = max_outer;
-  if (w.film.model == cfd::FilmModel::none) {
-    r.seconds = run_case_variant(file, v, dir);
-  } else {
-    cfd::CfdCase with = v.load(file, dir);
-    cfd::set_film(with, w.film);
-    r.seconds = run_loaded_case(with, dir);
-  }
-  const cfd::CfdCase c = cfd::load_case(dir / "case.toml");
-  const auto& p = c.particles.at(0);
-  const double a = p.radius, mu = c.viscosity, rho_f = c.density, g = std::abs(c.gravity1);
-  const double V_t = 2 * (p.density - rho_f) * g * a * a / (9 * mu);
-  r.dt = *c.dt;
-  r.St_t = p.density * V_t * 2 * a / (9 * mu);
-  r.rho_ratio = p.density / rho_f;
-  r.h_min = c.simple.collision.h_min / a;
-  r.e_dc = c.simple.collision.e_dc;
-
-  // The CFD run, in units of a and V_t.
-  auto ts = read_csv_columns(dir / "run" / "timeseries.csv");
-  const FirstContact fc = read_first_contact(dir / "run");
-  if (fc.count == 0) throw NumericalError("cfd-vs-reduced-lowre: no contact in " + (dir / "run").string());
-  const std::vector<double>&T = ts.at("t"), &H = ts.at("p1_gap"), &U = ts.at("p1_u");
-  std::size_t k0 = 0;
-  while (k0 < H.size() && H[k0] > kStartGap * a) ++k0;
-  if (k0 == 0 || k0 == H.size()) throw NumericalError("cfd-vs-reduced-lowre: the gap never crosses 3 a");
-  r.t_start = T[k0];
-  r.h_start = H[k0] / a;
-  r.U_start = U[k0] / V_t;
-  const double t_c = fc.t_start;
-  r.gap_c = fc.gap / a;
-  LowReBounce& m = r.cfd;
-  m.V_c = fc.approach_speed() / V_t;
-  m.V_inf = 0;
-  for (std::size_t k = k0; k < T.size(); ++k) {
-    const double tt = (T[k] - r.t_start) * V_t / a;
-    m.t.push_back(tt);
-    m.h.push_back(H[k] / a);
-    m.U.push_back(U[k] / V_t);
-    if (T[k] < t_c) m.V_inf = std::max(m.V_inf, -U[k] / V_t);
-    if (T[k] > t_c) m.h_apex = std::isnan(m.h_apex) ? H[k] / a : std::max(m.h_apex, H[k] / a);
-  }
-  m.t_c = (t_c - r.t_start) * V_t / a;
-  m.eps = r.e_dc * m.V_c / m.V_inf;
-  m.St = r.St_t * m.V_inf;
-  m.St_star = r.St_t * (1 + 0.5 / r.rho_ratio) * m.V_inf;  // eq 5.2 with C_M = 1/2
-  m.e_camera = camera_coefficient(m.t, m.U, m.t_c, 1.0);
-  r.Re = rho_f * m.V_inf * V_t * 2 * a / mu;
-
-  r.model = model_bounce(r, r.h_min);
-  return r;
-}
-
-// The sweeps of cfd-roughness-slope (h_min) and cfd-legendre-beta (rho_p)
-// both hold the case file's run (h_min 0.25 a, rho_p 180): one process runs
-// it once (RunOnce), under the root dir/../.. of the report or the temp dir.
-// A shared run's seconds are 0: its time is the other check's.
-LowReRun run_lowre(const LowReVariant& w, const fs::path& dir) {
-  static RunOnce<LowReRun> runs;
-  char key[200];
-  std::snprintf(key, sizeof key, "a/h %d outer %d h_min %.17g rho_p %.17g t_end %.17g film %s %.17g %.17g root ",
-                w.per_a, w.max_outer, std::isnan(w.h_min) ? 0.25 : w.h_min, std::isnan(w.rho_p) ? 180.0 : w.rho_p,
-                w.t_end, cfd::to_string(w.film.model).c_str(), w.film.particle.E, w.film.h_f);
-  bool ran = false;
-  LowReRun r = runs.get(key + dir.parent_path().parent_path().string(), [&] { return run_lowre_variant(w, dir); }, &ran);
-  if (!ran) r.seconds = 0;
-  return r;
-}
 
 FigureRef draw_lowre_figure(const CheckContext& ctx, const std::vector<const LowReRun*>& runs) {
   std::string dat = "# bouncekit verify cfd-vs-reduced-lowre: t V_t/a from the start state, gap/a, U/V_t; "
@@ -335,6 +191,14 @@ CheckResult check_cfd_vs_reduced_lowre(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdVsReducedLowre{{
+    .name = "cfd-vs-reduced-lowre",
+    .title = "Sphere bouncing on a wall at Re 0.3 with a resolved roughness: CFD eps against the reduced model (eq 5.5) within 10%",
+    .run = check_cfd_vs_reduced_lowre,
+    .cost_s = 16,
+    .area = Area::collisions,
+}};
+
 namespace {
 
 // The sweeps below end soon after the contact: eps needs only the jump.
@@ -465,6 +329,14 @@ CheckResult check_cfd_roughness_slope(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdRoughnessSlope{{
+    .name = "cfd-roughness-slope",
+    .title = "Slope of eps against ln h_min from a CFD sweep (Re 0.3, resolved roughness) beside the reduced model's (§5.3)",
+    .run = check_cfd_roughness_slope,
+    .cost_s = 40,
+    .area = Area::collisions,
+}};
+
 // Check `cfd-legendre-beta` (issue 4, "CFD against theory"): beta of Legendre's
 // correlation eps / e_dc = exp(-beta / St*) (eq 5.3) fitted to a CFD e(St),
 // beside the model's and the paper's 35. St is swept through rho_p/rho_f =
@@ -559,79 +431,12 @@ CheckResult check_cfd_legendre_beta(const CheckContext& ctx) {
   return res;
 }
 
-// Checks `film-lowre-lubrication` and `film-rigid-limit` (issue 24, item 5):
-// the sphere of cfd-vs-reduced-lowre made four times heavier (rho_p/rho_f
-// 720, St_t 32, Re 0.3: at St_t 8 the film stops it before the contact) at a
-// roughness below a cell, h_min = 1e-4 a (1/625 of the a/h 16 cell), where
-// the grid cannot resolve the film:
-//   - with the "lubrication" film model its eps (eq 5.1) against the reduced
-//     model's (eq 5.5, which has Brenner's lambda all the way down): within 5%
-//     (the issue);
-//   - with "ehd" and a sphere and wall of E = 1e13 (in the case's units:
-//     eps ~ 1e-10 at the film's start, so the deformation, ~ eps^{2/5} of
-//     the film's height, stays below h_min) against the "lubrication" run:
-//     the same eps within 1% (the issue: E -> infinity reduces to the
-//     lubrication model).
-// Reported beside them: the paper's method ("none") at the same roughness.
-namespace {
-constexpr double kFilmHmin = 1e-4;  // h_min / a, below a cell
-constexpr double kFilmRho = 720;    // rho_p / rho_f: St_t 32
-}  // namespace
-
-CheckResult check_film_lowre_lubrication(const CheckContext& ctx) {
-  const fs::path base = ctx.run_root("film-lowre-lubrication");
-  cfd::FilmSettings lub;
-  lub.model = cfd::FilmModel::lubrication;
-  const LowReRun r = run_lowre({.h_min = kFilmHmin, .rho_p = kFilmRho, .film = lub}, base / "lubrication");
-  const LowReRun none = run_lowre({.h_min = kFilmHmin, .rho_p = kFilmRho}, base / "none");
-  CheckResult res;
-  res.run_dir = (base / "lubrication" / "run").string();
-  res.summary = "The heavy sphere of cfd-vs-reduced-lowre (Re " + fmt_g(r.Re, 2) + ", St_t " + fmt_g(r.St_t, 3) +
-                ") at h_min = 1e-4 a, a/h = 16: the lubrication film model against the reduced model started from "
-                "the CFD's state at gap 3 a.";
-  res.items.push_back({.name = "eps = V(t_c+)/V_inf (eq 5.1), lubrication film, CFD against the model",
-                       .kind = Kind::validation,
-                       .measured = r.cfd.eps,
-                       .expected = r.model.eps,
-                       .tolerance = 0.05,
-                       .compare = Compare::rel,
-                       .source = "the reduced model (eq 5.5, Brenner's lambda down to h_min), an independent "
-                                 "implementation; 5%: issue 24"});
-  res.items.push_back({.name = "the same with the paper's method (film none)", .measured = none.cfd.eps,
-                       .expected = none.model.eps, .note = "the film below a cell missing"});
-  res.items.push_back({.name = "|gap when caught - h_min| / h_min",
-                       .kind = Kind::invariant,
-                       .measured = std::abs(r.gap_c - r.h_min) / r.h_min,
-                       .expected = 0.01,
-                       .compare = Compare::below,
-                       .source = "contacts are registered only within 1% of h_min (the catch window, issue 4)"});
-  return res;
-}
-
-CheckResult check_film_rigid_limit(const CheckContext& ctx) {
-  const fs::path base = ctx.run_root("film-rigid-limit");
-  cfd::FilmSettings lub, ehd;
-  lub.model = cfd::FilmModel::lubrication;
-  ehd.model = cfd::FilmModel::ehd;
-  ehd.particle.E = ehd.wall.E = 1e13;  // eps ~ 1e-10 at the film's start: its elastic scale is below h_min
-  ehd.particle.nu = ehd.wall.nu = 0.3;
-  // The lubrication run is film-lowre-lubrication's (shared within a process).
-  const LowReRun r = run_lowre({.h_min = kFilmHmin, .rho_p = kFilmRho, .film = lub},
-                               ctx.run_root("film-lowre-lubrication") / "lubrication");
-  const LowReRun e = run_lowre({.h_min = kFilmHmin, .rho_p = kFilmRho, .film = ehd}, base / "ehd");
-  CheckResult res;
-  res.run_dir = (base / "ehd" / "run").string();
-  res.summary = "The sphere of film-lowre-lubrication with the \"ehd\" film model and E = 1e13 (nearly rigid), against the "
-                "\"lubrication\" model.";
-  res.items.push_back({.name = "eps, ehd with E = 1e13, over eps with lubrication",
-                       .kind = Kind::validation,
-                       .measured = e.cfd.eps / r.cfd.eps,
-                       .expected = 1,
-                       .tolerance = 0.01,
-                       .compare = Compare::rel,
-                       .source = "the lubrication model (the EHD film's rigid limit by construction of F_elastic - "
-                                 "F_rigid); 1%: issue 24"});
-  return res;
-}
+const CheckRegistration kCfdLegendreBeta{{
+    .name = "cfd-legendre-beta",
+    .title = "beta of eq 5.3 fitted to a CFD e(St*) (Re 0.3, h_min 0.25 a) beside the model's and 35 (§5.3)",
+    .run = check_cfd_legendre_beta,
+    .cost_s = 30,
+    .area = Area::collisions,
+}};
 
 }  // namespace bouncekit::verify

@@ -90,6 +90,22 @@ CheckResult mms_check(const CheckContext& ctx, MmsGeometry geo) {
 }  // namespace
 
 CheckResult check_cfd_mms_planar(const CheckContext& ctx) { return mms_check(ctx, MmsGeometry::planar); }
+
+const CheckRegistration kCfdMmsPlanar{{
+    .name = "cfd-mms-planar",
+    .title = "Order of accuracy, manufactured planar Stokes flow in a periodic channel (CFD core)",
+    .run = check_cfd_mms_planar,
+    .cost_s = 1,
+    .area = Area::cfd_core,
+}};
 CheckResult check_cfd_mms_axi(const CheckContext& ctx) { return mms_check(ctx, MmsGeometry::axisymmetric); }
+
+const CheckRegistration kCfdMmsAxi{{
+    .name = "cfd-mms-axi",
+    .title = "Order of accuracy, manufactured axisymmetric Stokes flow in a periodic pipe (CFD core)",
+    .run = check_cfd_mms_axi,
+    .cost_s = 1,
+    .area = Area::cfd_core,
+}};
 
 }  // namespace bouncekit::verify

@@ -241,4 +241,12 @@ CheckResult check_cfd_settling_cylinder(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdSettlingCylinder{{
+    .name = "cfd-settling-cylinder",
+    .title = "Settling disc in a closed channel, Re_max 17 and 500 (Glowinski et al. 2001; DLM)",
+    .run = check_cfd_settling_cylinder,
+    .cost_s = 100,
+    .area = Area::cfd_core,
+}};
+
 }  // namespace bouncekit::verify

@@ -201,4 +201,12 @@ CheckResult check_cfd_singh2003(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdSingh2003{{
+    .name = "cfd-singh2003",
+    .title = "Two discs settling at Re ~ 10 (Singh et al. 2003 setup): Re_max, the contact, no rebound (§4, §5.2)",
+    .run = check_cfd_singh2003,
+    .cost_s = 37,
+    .area = Area::collisions,
+}};
+
 }  // namespace bouncekit::verify

@@ -252,6 +252,14 @@ CheckResult check_cfd_stokes_tube(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdStokesTube{{
+    .name = "cfd-stokes-tube",
+    .title = "Stokes drag of a sphere in a tube against Haberman-Sayre 1958 (CFD core, DLM)",
+    .run = check_cfd_stokes_tube,
+    .cost_s = 1,
+    .area = Area::cfd_core,
+}};
+
 CheckResult check_cfd_sphere_wall_drag(const CheckContext& ctx) {
   const std::filesystem::path file = cases_dir() / "sphere-wall-drag.toml";
   CfdCase c = load_case(file);
@@ -334,5 +342,13 @@ CheckResult check_cfd_sphere_wall_drag(const CheckContext& ctx) {
   }
   return res;
 }
+
+const CheckRegistration kCfdSphereWallDrag{{
+    .name = "cfd-sphere-wall-drag",
+    .title = "Sphere approaching a wall at Re << 1: drag against Brenner's lambda(h) (CFD core, DLM)",
+    .run = check_cfd_sphere_wall_drag,
+    .cost_s = 100,
+    .area = Area::cfd_core,
+}};
 
 }  // namespace bouncekit::verify

@@ -349,4 +349,12 @@ CheckResult check_cfd_vortex_eames_dalziel(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdVortexEamesDalziel{{
+    .name = "cfd-vortex-eames-dalziel",
+    .title = "Sphere at constant speed stopping at a wall, Re 850: the contact, the secondary vortex ring, the primary ring along the wall (§5.4, Fig. 24)",
+    .run = check_cfd_vortex_eames_dalziel,
+    .cost_s = 60,
+    .area = Area::collisions,
+}};
+
 }  // namespace bouncekit::verify

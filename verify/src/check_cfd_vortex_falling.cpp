@@ -473,4 +473,12 @@ CheckResult check_cfd_vortex_falling(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kCfdVortexFalling{{
+    .name = "cfd-vortex-falling",
+    .title = "Sphere falling under gravity onto a wall, Re 865, e_dc 0, 0.5, 1: Re at the contact, the jump, the rebound, the secondary vortex ring (§5.4, Figs. 25-26)",
+    .run = check_cfd_vortex_falling,
+    .cost_s = 46,
+    .area = Area::collisions,
+}};
+
 }  // namespace bouncekit::verify

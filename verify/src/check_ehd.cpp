@@ -81,6 +81,14 @@ CheckResult check_ehd_rigid_limit(const CheckContext&) {
   return res;
 }
 
+const CheckRegistration kEhdRigidLimit{{
+    .name = "ehd-rigid-limit",
+    .title = "EHD film: rigid limit recovers the lubrication force 6 pi mu R^2 V/x",
+    .run = check_ehd_rigid_limit,
+    .cost_s = 1,
+    .area = Area::ehd,
+}};
+
 // Threshold and trend at eps = 1e-4 (n = 80: e is within 0.5% of n = 320 there,
 // see ehd-convergence). Davis et al. (1986) find no rebound below a critical
 // St that grows slowly as eps decreases, about 10 for the eps of the
@@ -147,6 +155,14 @@ CheckResult check_ehd_threshold(const CheckContext& ctx) {
   }
   return res;
 }
+
+const CheckRegistration kEhdThreshold{{
+    .name = "ehd-threshold",
+    .title = "EHD collision: critical St for rebound (Davis et al. 1986) and e(St) -> 1",
+    .run = check_ehd_threshold,
+    .cost_s = 1,
+    .area = Area::ehd,
+}};
 
 // Mesh, tolerance and domain independence of e at St = 30, eps = 1e-4: each
 // variant within 1% of the reference (n = 240, rtol 1e-7, rho_max = 30).
@@ -218,6 +234,14 @@ CheckResult check_ehd_convergence(const CheckContext&) {
   return res;
 }
 
+const CheckRegistration kEhdConvergence{{
+    .name = "ehd-convergence",
+    .title = "EHD collision: e independent of grid, tolerance and outer radius to 1%",
+    .run = check_ehd_convergence,
+    .cost_s = 4,
+    .area = Area::ehd,
+}};
+
 // Energy: KE_in = KE_out + dissipated + elastic (+ the initial elastic energy),
 // exact for the semi-discrete system (the symmetrised Boussinesq matrix and
 // the finite-volume flux satisfy the identity in ehd.hpp), so what is left is
@@ -252,5 +276,13 @@ CheckResult check_ehd_energy(const CheckContext&) {
     }
   return res;
 }
+
+const CheckRegistration kEhdEnergy{{
+    .name = "ehd-energy",
+    .title = "EHD collision: kinetic energy in = out + dissipated + elastic",
+    .run = check_ehd_energy,
+    .cost_s = 1,
+    .area = Area::ehd,
+}};
 
 }  // namespace bouncekit::verify

@@ -178,10 +178,50 @@ CheckResult check_gondret_experiment(const CheckContext& ctx, const std::string&
 }  // namespace
 
 CheckResult check_exp_gondret_st27(const CheckContext& ctx) { return check_gondret_experiment(ctx, "gondret-st27"); }
+
+const CheckRegistration kExpGondretSt27{{
+    .name = "exp-gondret-st27",
+    .title = "Gondret et al. 2002, St 27: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
+    .run = check_exp_gondret_st27,
+    .cost_s = 30,
+    .area = Area::experiments,
+}};
 CheckResult check_exp_gondret_st100(const CheckContext& ctx) { return check_gondret_experiment(ctx, "gondret-st100"); }
+
+const CheckRegistration kExpGondretSt100{{
+    .name = "exp-gondret-st100",
+    .title = "Gondret et al. 2002, St 100: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
+    .run = check_exp_gondret_st100,
+    .cost_s = 30,
+    .area = Area::experiments,
+}};
 CheckResult check_exp_gondret_st152(const CheckContext& ctx) { return check_gondret_experiment(ctx, "gondret-st152"); }
+
+const CheckRegistration kExpGondretSt152{{
+    .name = "exp-gondret-st152",
+    .title = "Gondret et al. 2002, St 152: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
+    .run = check_exp_gondret_st152,
+    .cost_s = 35,
+    .area = Area::experiments,
+}};
 CheckResult check_exp_gondret_st192(const CheckContext& ctx) { return check_gondret_experiment(ctx, "gondret-st192"); }
+
+const CheckRegistration kExpGondretSt192{{
+    .name = "exp-gondret-st192",
+    .title = "Gondret et al. 2002, St 192: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
+    .run = check_exp_gondret_st192,
+    .cost_s = 35,
+    .area = Area::experiments,
+}};
 CheckResult check_exp_gondret_st742(const CheckContext& ctx) { return check_gondret_experiment(ctx, "gondret-st742"); }
+
+const CheckRegistration kExpGondretSt742{{
+    .name = "exp-gondret-st742",
+    .title = "Gondret et al. 2002, St 742: e_out/e_dry against Legendre's correlation, the default film model (issue 24)",
+    .run = check_exp_gondret_st742,
+    .cost_s = 40,
+    .area = Area::experiments,
+}};
 
 namespace {
 
@@ -267,6 +307,14 @@ CheckResult check_exp_critical_st(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kExpCriticalSt{{
+    .name = "exp-critical-st",
+    .title = "The steel sphere's critical St for rebound, its impact speed swept, against 5-15 (issue 24)",
+    .run = check_exp_critical_st,
+    .cost_s = 25,
+    .area = Area::experiments,
+}};
+
 namespace {
 
 struct TenCate {
@@ -320,25 +368,17 @@ CheckResult check_tencate(const CheckContext& ctx, const TenCate& tc) {
   res.items.push_back({.name = "gap at the end / h_min", .measured = h.back() / h_min});
   res.items.push_back({.name = "time of the contact [s]", .measured = fc.t_start});
   if (!ctx.report_dir.empty()) {
-    std::string dat = "# bouncekit verify exp-" + std::string(tc.name) + ": t [s], gap [mm], U [m/s]\n";
-    char buf[120];
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.8g\n", t[k], 1e3 * h[k], u[k]);
-      dat += buf;
-    }
-    Figure f;
-    f.title = std::string("ten Cate et al. 2002, ") + tc.name + ": settling onto the bottom";
-    f.xlabel = "t [s]";
-    f.ylabel = "gap [mm]";
-    f.ylabel2 = "U [m/s]";
-    f.multiplot_two_rows = true;
-    f.size = "900,800";
-    f.preamble = {"set datafile separator ','"};
-    const std::string stem = "exp_" + std::string(tc.name);
-    f.series = {{stem + ".dat", "1:2", "gap", "lines lw 2", ""}, {stem + ".dat", "1:3", "U", "lines lw 2", ""}};
-    f.panel_of = {0, 1};
-    res.figures.push_back(draw_figure(ctx, stem + ".dat", dat, stem + ".png", f,
-                                      "The gap and the velocity of the settling sphere (ten Cate et al.'s u(t), gap(t))."));
+    std::vector<double> gap_mm;
+    for (double x : h) gap_mm.push_back(1e3 * x);
+    res.figures.push_back(draw_time_series(
+        ctx,
+        {.stem = "exp_" + std::string(tc.name),
+         .title = std::string("ten Cate et al. 2002, ") + tc.name + ": settling onto the bottom",
+         .header = "exp-" + std::string(tc.name) + ": t [s], gap [mm], U [m/s]",
+         .xlabel = "t [s]",
+         .ylabels = {"gap [mm]", "U [m/s]"}},
+        {{"CFD", t, {gap_mm, u}}},
+        "The gap and the velocity of the settling sphere (ten Cate et al.'s u(t), gap(t))."));
   }
   return res;
 }
@@ -346,9 +386,41 @@ CheckResult check_tencate(const CheckContext& ctx, const TenCate& tc) {
 }  // namespace
 
 CheckResult check_exp_tencate_e1(const CheckContext& ctx) { return check_tencate(ctx, {"tencate-e1", 1.5}); }
+
+const CheckRegistration kExpTencateE1{{
+    .name = "exp-tencate-e1",
+    .title = "ten Cate et al. 2002 E1 (Re 1.5): peak settling Re against Table 1, at rest on the bottom",
+    .run = check_exp_tencate_e1,
+    .cost_s = 10,
+    .area = Area::experiments,
+}};
 CheckResult check_exp_tencate_e2(const CheckContext& ctx) { return check_tencate(ctx, {"tencate-e2", 4.1}); }
+
+const CheckRegistration kExpTencateE2{{
+    .name = "exp-tencate-e2",
+    .title = "ten Cate et al. 2002 E2 (Re 4.1): peak settling Re against Table 1, at rest on the bottom",
+    .run = check_exp_tencate_e2,
+    .cost_s = 10,
+    .area = Area::experiments,
+}};
 CheckResult check_exp_tencate_e3(const CheckContext& ctx) { return check_tencate(ctx, {"tencate-e3", 11.6}); }
+
+const CheckRegistration kExpTencateE3{{
+    .name = "exp-tencate-e3",
+    .title = "ten Cate et al. 2002 E3 (Re 11.6): peak settling Re against Table 1, at rest on the bottom",
+    .run = check_exp_tencate_e3,
+    .cost_s = 10,
+    .area = Area::experiments,
+}};
 CheckResult check_exp_tencate_e4(const CheckContext& ctx) { return check_tencate(ctx, {"tencate-e4", 31.9}); }
+
+const CheckRegistration kExpTencateE4{{
+    .name = "exp-tencate-e4",
+    .title = "ten Cate et al. 2002 E4 (Re 31.9): peak settling Re against Table 1, at rest on the bottom",
+    .run = check_exp_tencate_e4,
+    .cost_s = 10,
+    .area = Area::experiments,
+}};
 
 // Check `film-mesh` (issue 24, item 5: the point of a sub-grid model): e_out
 // of Gondret's St 27 with the default film model on grids d/h 16 and 24
@@ -393,5 +465,13 @@ CheckResult check_film_mesh(const CheckContext& ctx) {
   }
   return res;
 }
+
+const CheckRegistration kFilmMesh{{
+    .name = "film-mesh",
+    .title = "The default film model's e_out independent of the mesh: Gondret St 27 (and St 152 with --full) within 3% (issue 24)",
+    .run = check_film_mesh,
+    .cost_s = 60,
+    .area = Area::film,
+}};
 
 }  // namespace bouncekit::verify

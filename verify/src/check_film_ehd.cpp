@@ -46,15 +46,10 @@ struct EhdBounce {
 EhdBounce run_cfd_ehd(const fs::path& dir) {
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / "vs-reduced-lowre.toml";
   CaseVariant v;
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "\nh_min = %.10g\n", kHmin);
-  v.replace.push_back({"\nh_min = 0.25\n", buf});
-  std::snprintf(buf, sizeof buf, "\ndensity = %.10g\n", kRho);
-  v.replace.push_back({"\ndensity = 180.0\n", buf});
+  v.set("collision.h_min", as_written(kHmin, 10)).set("particle[0].density", as_written(kRho, 10));
   // V_t = 2 (rho_p - rho_f) g a^2 / (9 mu) = 1 with a = 1, mu = 5, rho_f = 1.
-  std::snprintf(buf, sizeof buf, "\nz = %.17g\n", -45.0 / (2 * (kRho - 1)));
-  v.replace.push_back({"\nz = -0.12569832402234637\n", buf});
-  cfd::CfdCase c = load_case_variant(file, v, dir);
+  v.set("gravity.z", -45.0 / (2 * (kRho - 1)));  // %.17g: exact
+  cfd::CfdCase c = v.load(file, dir);
   cfd::FilmSettings film;
   film.model = cfd::FilmModel::ehd;
   film.particle = film.wall = cfd::ElasticSolid{.E = kE, .nu = kNu};  // given, not a table material
@@ -117,5 +112,13 @@ CheckResult check_film_lowre_ehd(const CheckContext& ctx) {
   res.items.push_back({.name = "DSH: thinnest film / h_f", .measured = dsh.h_min});
   return res;
 }
+
+const CheckRegistration kFilmLowreEhd{{
+    .name = "film-lowre-ehd",
+    .title = "The ehd film model at Re 0.3 against bouncekit ehd (Davis, Serayssol & Hinch 1986) at the same St and elasticity: e within 5% (issue 24)",
+    .run = check_film_lowre_ehd,
+    .cost_s = 60,
+    .area = Area::film,
+}};
 
 }  // namespace bouncekit::verify

@@ -112,6 +112,14 @@ CheckResult check_history_startup(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kHistoryStartup{{
+    .name = "history-startup",
+    .title = "Basset start-up of a released sphere against the closed form",
+    .run = check_history_startup,
+    .cost_s = 1,
+    .area = Area::reduced,
+}};
+
 CheckResult check_history_kernel(const CheckContext& ctx) {
   CheckResult res;
   res.summary = "Sum-of-exponentials fit of t^(-1/2) (3 nodes per decade, least squares on the relative error) "
@@ -159,6 +167,14 @@ CheckResult check_history_kernel(const CheckContext& ctx) {
   }
   return res;
 }
+
+const CheckRegistration kHistoryKernel{{
+    .name = "history-kernel",
+    .title = "Exponential-sum approximation of the history kernel",
+    .run = check_history_kernel,
+    .cost_s = 1,
+    .area = Area::reduced,
+}};
 
 CheckResult check_history_roughness(const CheckContext& ctx) {
   CheckResult res;
@@ -230,5 +246,13 @@ CheckResult check_history_roughness(const CheckContext& ctx) {
   }
   return res;
 }
+
+const CheckRegistration kHistoryRoughness{{
+    .name = "history-roughness",
+    .title = "Fig. 23 with and without the history force: intercept shift",
+    .run = check_history_roughness,
+    .cost_s = 1,
+    .area = Area::reduced,
+}};
 
 }  // namespace bouncekit::verify

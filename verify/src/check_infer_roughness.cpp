@@ -75,4 +75,12 @@ CheckResult check_infer_roughness(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kInferRoughness{{
+    .name = "infer-roughness",
+    .title = "Roughness inferred from eps, and Monte-Carlo bands, against known answers",
+    .run = check_infer_roughness,
+    .cost_s = 8,
+    .area = Area::reduced,
+}};
+
 }  // namespace bouncekit::verify

@@ -136,4 +136,12 @@ CheckResult check_legendre(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kLegendre{{
+    .name = "legendre",
+    .title = "Legendre's correlation eps/e_dc = exp(-beta/St*) fitted to the model (eq 5.3)",
+    .run = check_legendre,
+    .cost_s = 1,
+    .area = Area::reduced,
+}};
+
 }  // namespace bouncekit::verify

@@ -112,4 +112,12 @@ CheckResult check_roughness_log(const CheckContext& ctx) {
   return res;
 }
 
+const CheckRegistration kRoughnessLog{{
+    .name = "roughness-log",
+    .title = "Slope of eps against ln h_min is inversely proportional to St (§5.3)",
+    .run = check_roughness_log,
+    .cost_s = 1,
+    .area = Area::reduced,
+}};
+
 }  // namespace bouncekit::verify

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -22,6 +23,14 @@ toml::table parse_toml_text(const std::string& text, const std::filesystem::path
 // Case files are a few kB; a larger one is not a case file (and would bound
 // nothing that is read from it, e.g. the number of [[particle]] tables).
 inline constexpr std::uintmax_t kMaxCaseFileBytes = 1 << 20;
+
+// Every key a reader accepts, reported when its table is closed by
+// reject_unknown_keys: the dotted path without array indices
+// ("particle.radius", "grid.z.refined.fine"), tables included ("grid.z").
+// For the test that docs/input.md lists every key the parsers accept
+// (tests/unit/test_input_doc.cpp); set per thread, empty: none.
+using AcceptedKeyObserver = std::function<void(const std::string& path)>;
+void set_accepted_key_observer(AcceptedKeyObserver observer);
 
 // A view on one table of a case file that remembers which keys were read.
 class TomlReader {

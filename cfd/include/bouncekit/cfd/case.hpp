@@ -1,33 +1,11 @@
 #pragma once
 // A CFD case file (TOML), validated on load: unknown keys, ranges and the
 // units are checked, and every error names file:line:column and the key.
-//
-//   units = "nondimensional"        # "CGS" | "SI" | "nondimensional" (recorded; values are in these units)
-//   [grid] ...                      # see case_grid.hpp
-//   [fluid]   density = 1.0, viscosity = 0.01
-//   [boundary.west] kind = "wall", tangential = 0.0 [, normal = 0.0]   # also east, south, north
-//                   kinds (boundary.hpp): wall | inflow | outflow | periodic | symmetry_axis
-//                   wall: tangential (sliding), normal = 0; inflow: normal (entering: > 0 on
-//                   west/south, < 0 on east/north) and tangential; outflow, periodic,
-//                   symmetry_axis: no velocities
-//   [time]    dt = 0.01  or  cfl = 0.5 (+ dt_max = 1.0)
-//             t_end = 2.0  or  steady = true, tol = 1e-5 (+ t_end as a time limit)
-//             max_steps = 100000 (optional)
-//   [simple]  alpha_u, alpha_p, max_outer, max_sweeps, sweep_reduction, tol_mass, tol_velocity, u_ref (all optional)
-//   [output]  timeseries = 1, vtk = 0, checkpoint = 0   (intervals in steps; 0 = never)
-//   [gravity] x = 0.0, y = -981.0   (optional; axis names as the grid's: x, y or z, r)
-//   [[particle]]                    (any number; a disc in planar runs, a sphere on the axis in axisymmetric ones)
-//             radius = 0.125, density = 1.25, x = 1.0, y = 4.0     (centre; z = .., r = 0 when axisymmetric)
-//             motion = "free" | "prescribed", u = 0, v = 0, omega = 0   (initial or prescribed velocity)
-//             moves = true                                       (false: the position is frozen)
-//   [dlm]     relaxation = 0.5, tol = 1e-6, min_fraction = 0   (the rigidity iteration, particles.hpp; optional)
-//   [collision] h_min = 2.5e-5, e_dc = 0.0 (+ catch_fraction = 0.01, drain_wall_layer = true)   (optional:
-//             contact, paper §4, collision.hpp; h_min the roughness height, 0 for smooth particles; e_dc the
-//             dry restitution; drain_wall_layer = false forces a wall's first cell layer too;
-//             lubrication_cutoff = h_c adds the film force a sphere's grid misses below h_c, not in
-//             the paper, off by default: collision.hpp)
-//   [frame]   follow = 1, axis = "y", relaxation = 20   (optional: a domain moving with particle `follow`
-//             along `axis`, moving_frame.hpp; walls along the axis, inflow upstream, outflow downstream)
+// Its tables: units, [grid] (case_grid.hpp), [fluid], [boundary.<side>]
+// (boundary.hpp), [time], [simple], [output], [gravity], [[particle]], [dlm]
+// (particles.hpp), [collision] (collision.hpp), [film] (film.hpp), [frame]
+// (moving_frame.hpp). Every key with its default, range and implementing file:
+// docs/input.md (tests/unit/test_input_doc.cpp keeps the two in step).
 #include <cstdint>
 #include <filesystem>
 #include <optional>

@@ -103,62 +103,35 @@ struct ParticleState {
   double lub_gap = 0;
 };
 
+// The rigidity iteration of the outer loop (eq 3.8, §3) and how it forces a
+// body's cover. The measurements behind each default are in docs/validation.md
+// ("DLM rigidity settings").
 struct RigiditySettings {
-  double relaxation = 0.5;  // the factor on C, in (0, 2): 1 ends in a limit cycle in a Stokes tube (measured), 0.5 converges
+  double relaxation = 0.5;  // the factor on C, in (0, 2): 1 limit-cycles in a Stokes tube, 0.5 converges
   double tol = 1e-6;        // max phi |u - u_P| / U_ref at convergence of the outer loop
   // Faces with phi below it are not forced. 0 (default): every face with
   // phi > 0, the paper's fixed point, whose rigid region is up to half a cell
-  // larger than the body; 0.5 makes it about the body's size. Measured
-  // (quick grids, rigid rim): Stokes tube K/K_HS 1.016 (0) and 0.958 (0.5); Feng channel
-  // W = 1.5 d, d/h = 20, terminal Re 5.32 (0) and 6.85 (0.5), reference 6.28:
-  // the two bracket the answer.
+  // larger than the body; 0.5 makes it about the body's size. The two bracket
+  // the grid-converged answer.
   double min_fraction = 0;
   // How a partly covered face (0 < phi < 1) is forced. rigid: to u_P, the
   // paper's fixed point; the body grows by up to half a cell and its cover
-  // jumps a face at a time as it moves. A free disc between close walls then
-  // rocks (omega +-0.45 /s, 9% of its fall speed as surface speed, W = 1.5 d,
-  // d/h = 20) and falls 12% slower than a held one is dragged at the same
-  // speed. blended (default): a Brinkman resistance kappa = s phi / (1 - phi)
-  // a_P / (rho dV), F = kappa rho (u_P - u) at the fixed point, so a face the
-  // body just touches feels little and phi -> 1 is rigid; the disc above then
-  // falls steadily (omega < 2e-4 /s) and free and held agree to 1%.
+  // jumps a face at a time as it moves, so a free disc between close walls
+  // rocks and falls slower than a held one is dragged. blended (default): a
+  // Brinkman resistance kappa = s phi / (1 - phi) a_P / (rho dV),
+  // F = kappa rho (u_P - u) at the fixed point, so a face the body just
+  // touches feels little and phi -> 1 is rigid; free and held then agree.
   enum class Rim { rigid, blended };
   Rim rim = Rim::blended;
-  // s, chosen by measurement (quick grids): Stokes tube K/K_HS 0.949, 0.971,
-  // 0.991, 1.012 for s = 1, 3, 10, 100 (rigid 1.016); cylinder Re 20 C_D
-  // 2.065 at s = 10 (rigid 2.080, Dennis & Chang 2.05); held disc in the
-  // W = 1.5 d channel at d/h 20, 40, 80: 56.6, 59.9, 61.1 (s = 10), smooth
-  // first order, where the rigid rim gives 60.0, 65.0, 63.8.
-  // Its cost: a partly covered face whose velocity its neighbours hold moves
-  // towards its Brinkman force by only C / (C + kappa) per outer iteration.
-  // Measured (settling disc, first step, d/h 8, iterations 20 -> 60): the
-  // residual falls by 9%, 3% and 0.7% per iteration at s = 1, 10, 100, and by
-  // 15% with the rigid rim, so with the blended rim a step ends at max_outer.
-  // The rate is set by s and the rigidity relaxation, not by SIMPLE: at s = 10
-  // the rigidity residual after 20 / 60 iterations is 1.40e-3 / 4.18e-4, and
-  // 6.7e-4 / 1.55e-4 with relaxation 1 (which limit-cycles in a Stokes tube);
-  // alpha_p 0.5 or 1, SIMPLEC and 20 ADI sweeps change the 60th by < 0.5%,
-  // alpha_u 0.95 by +21% (measured 2026-12-17). It matters in a sustained
-  // contact: in the DKT kiss N moves by +7% and +5% from 8 to 20 to 40
-  // iterations per step (dkt-glowinski.toml). Anderson acceleration of the
-  // outer iterations (SimpleSettings::anderson) converges it: with depth 3
-  // the kiss's pair speed at 8 iterations is within 0.2% of its converged
-  // value, where plain SIMPLE is 5.6% short (measured 2026-12-17).
-  // Tried and rejected (2026-12-17, branch experiment/implicit-rim): the
-  // Brinkman force implicit in the predictor, r a_P (u_P - u*) / dV with
-  // r = s phi / (1 - phi), its net moved to the interior faces for eq 3.8.
-  // It is worse, presumably because the p' step corrects every face with one
-  // mobility and so fights the stiff rim: on the settling disc the residual
-  // after 20 / 60 iterations is 1.58e-3 / 8.3e-4 and the mass residual at 60
-  // is 7.5e-4 (blended 2.2e-4); in the DKT kiss at t = 0.25 s the pair falls
-  // at 28.2 / 26.7 / 25.8 cm/s with N = 4.0 / 3.0 / 2.8 buoyant weights at
-  // 8 / 20 / 40 iterations (blended 18.9 / 19.5 / 19.9 cm/s, N 1.45 / 1.55 /
-  // 1.62), with Re_max before the contact 495.0 (blended 493.1). The two
-  // rims' fixed points differ (the rim's share of the zero-sum offset), so the
-  // kiss's pair speed is known only to within these numbers. A cure would
-  // give the rim faces their own mobility in the p' equation (SIMPLE's
-  // d = dV / a_P with the Brinkman term), a matrix that changes whenever the
-  // body moves instead of one factored per run.
+  // s of the blended rim, chosen by measurement (the grid sequences of the
+  // held disc become smooth and first order). Its cost: a partly covered face
+  // whose velocity its neighbours hold moves towards its Brinkman force by
+  // only C / (C + kappa) per outer iteration, so with the blended rim a step
+  // often ends at max_outer; in a sustained contact that leaves N short of
+  // converged, which Anderson mixing (SimpleSettings::anderson) recovers.
+  // The Brinkman force implicit in the predictor was tried and rejected (the
+  // p' step then fights the stiff rim); a cure would give the rim faces their
+  // own mobility in the p' equation.
   double rim_resistance = 10.0;
   // The excess inertia (rho_P - rho_f) phi of eq 2.14's rho Du/Dt.
   // rigid (default): it moves with the body: rho_f Du/Dt + (rho - rho_f)
@@ -168,10 +141,7 @@ struct RigiditySettings {
   // faces the body has just covered, vanish or integrate to zero in the
   // continuum; discretely, the stencils across the rim see the fluid's
   // non-rigid velocity and the excess density turns it into a net force.
-  // mixture: rho Du/Dt as written, rho the face's blend. Measured (a sphere
-  // at rho_P/rho_f 1e4 moving at Re 850 with no gravity, d/h 8, 1.5 d/U):
-  // its speed changes by +16% (mixture), -4.2% (rigid convection, mixture
-  // u^n), -0.14% (rigid).
+  // mixture: rho Du/Dt as written, rho the face's blend.
   enum class Inertia { rigid, mixture };
   Inertia inertia = Inertia::rigid;
   void validate() const;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <source_location>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -134,12 +135,28 @@ struct CheckContext {
   std::filesystem::path run_root(const std::string& name) const;
 };
 
+// Where a check sits in the report and in `verify all`: by area in this
+// order, then by file and by its place in the file.
+enum class Area { reduced, ehd, cfd_core, collisions, film, experiments };
+
 struct Check {
   std::string name, title;
   std::function<CheckResult(const CheckContext&)> run;
-  // Quick-mode wall time on one core [s], measured: the order in which
-  // run_checks starts checks on several workers (costliest first).
+  // Quick-mode wall time on one core [s], measured in a report (2026-12-16,
+  // two workers; 1: a few seconds or less): the order in which run_checks
+  // starts checks on several workers (costliest first).
   double cost_s = 1.0;
+  Area area = Area::reduced;
+};
+
+// A check registers itself in its own file, beside its definition, so that a
+// new check is that file (verify/CMakeLists.txt builds every src/*.cpp) and
+// its case file:
+//   const CheckRegistration kBrenner{{
+//       .name = "brenner", .title = "...", .run = check_brenner, .cost_s = 1, .area = Area::reduced}};
+// A second check of the same name is a logic_error at start-up.
+struct CheckRegistration {
+  explicit CheckRegistration(Check c, std::source_location where = std::source_location::current());
 };
 
 // A check's figure: writes `data` as ctx.figure_dir()/data_file, points the
@@ -148,7 +165,26 @@ struct Check {
 FigureRef draw_figure(const CheckContext& ctx, const std::string& data_file, const std::string& data,
                       const std::string& png_name, Figure fig, const std::string& caption);
 
-const std::vector<Check>& all_checks();
+// A figure of runs' time series: the data file has one block per run (t and
+// its quantities, comma-separated, %.8g), the figure one panel per quantity
+// (one or two) with one curve per run, titled by the run's label.
+struct TimeSeriesRun {
+  std::string label;
+  std::vector<double> t;
+  std::vector<std::vector<double>> y;  // one per quantity, each as long as t
+};
+struct TimeSeriesFigure {
+  std::string stem;    // stem.dat and stem.png in the figure directory
+  std::string title;
+  std::string header;  // the data file's first line, after "# bouncekit verify "
+  std::string xlabel;
+  std::vector<std::string> ylabels;  // one per quantity
+  std::string key = "top right", size = "900,800";
+};
+FigureRef draw_time_series(const CheckContext& ctx, const TimeSeriesFigure& fig, const std::vector<TimeSeriesRun>& runs,
+                           const std::string& caption);
+
+const std::vector<Check>& all_checks();  // every registered check, in the report's order
 std::filesystem::path default_data_dir();  // $BOUNCEKIT_DATA or the source tree's data/
 
 // Runs the named checks ("all" or empty: every one); unknown names -> InputError listing the known ones.
@@ -157,55 +193,5 @@ std::vector<CheckResult> run_checks(const std::vector<std::string>& names, const
 // whose run throws NumericalError gets one FAIL item naming it (the others
 // are kept); any other exception is rethrown once every check has ended.
 std::vector<CheckResult> run_checks(const std::vector<const Check*>& checks, const CheckContext& ctx);
-
-// The individual checks (one file each).
-CheckResult check_brenner(const CheckContext&);
-CheckResult check_added_mass(const CheckContext&);
-CheckResult check_roughness_log(const CheckContext&);
-CheckResult check_legendre(const CheckContext&);
-CheckResult check_added_mass_exact(const CheckContext&);
-CheckResult check_history_startup(const CheckContext&);
-CheckResult check_history_kernel(const CheckContext&);
-CheckResult check_history_roughness(const CheckContext&);
-CheckResult check_infer_roughness(const CheckContext&);
-CheckResult check_ehd_rigid_limit(const CheckContext&);
-CheckResult check_ehd_threshold(const CheckContext&);
-CheckResult check_ehd_convergence(const CheckContext&);
-CheckResult check_ehd_energy(const CheckContext&);
-CheckResult check_cfd_cavity_re100(const CheckContext&);
-CheckResult check_cfd_cavity_re1000(const CheckContext&);
-CheckResult check_cfd_mms_planar(const CheckContext&);
-CheckResult check_cfd_mms_axi(const CheckContext&);
-CheckResult check_cfd_cylinder_re20(const CheckContext&);
-CheckResult check_cfd_cylinder_re40(const CheckContext&);
-CheckResult check_cfd_stokes_tube(const CheckContext&);
-CheckResult check_cfd_sphere_wall_drag(const CheckContext&);
-CheckResult check_cfd_settling_cylinder(const CheckContext&);
-CheckResult check_cfd_feng_sedimentation(const CheckContext&);
-CheckResult check_cfd_sphere_wall_bounce(const CheckContext&);
-CheckResult check_cfd_bounce_roughness(const CheckContext&);
-CheckResult check_cfd_bounce_stokes(const CheckContext&);
-CheckResult check_cfd_dkt_uhlmann(const CheckContext&);
-CheckResult check_cfd_singh2003(const CheckContext&);
-CheckResult check_cfd_dkt_glowinski(const CheckContext&);
-CheckResult check_cfd_vs_reduced_lowre(const CheckContext&);
-CheckResult check_cfd_roughness_slope(const CheckContext&);
-CheckResult check_cfd_legendre_beta(const CheckContext&);
-CheckResult check_cfd_vortex_eames_dalziel(const CheckContext&);
-CheckResult check_cfd_vortex_falling(const CheckContext&);
-CheckResult check_film_lowre_lubrication(const CheckContext&);
-CheckResult check_film_rigid_limit(const CheckContext&);
-CheckResult check_film_lowre_ehd(const CheckContext&);
-CheckResult check_film_mesh(const CheckContext&);
-CheckResult check_exp_gondret_st27(const CheckContext&);
-CheckResult check_exp_gondret_st100(const CheckContext&);
-CheckResult check_exp_gondret_st152(const CheckContext&);
-CheckResult check_exp_gondret_st192(const CheckContext&);
-CheckResult check_exp_gondret_st742(const CheckContext&);
-CheckResult check_exp_critical_st(const CheckContext&);
-CheckResult check_exp_tencate_e1(const CheckContext&);
-CheckResult check_exp_tencate_e2(const CheckContext&);
-CheckResult check_exp_tencate_e3(const CheckContext&);
-CheckResult check_exp_tencate_e4(const CheckContext&);
 
 }  // namespace bouncekit::verify
