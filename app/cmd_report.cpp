@@ -4,6 +4,7 @@
 #include <string>
 #include <memory>
 
+#include "bouncekit/atomic_file.hpp"
 #include "bouncekit/verify/check.hpp"
 #include "bouncekit/verify/report.hpp"
 #include "commands.hpp"

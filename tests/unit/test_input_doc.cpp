@@ -128,7 +128,7 @@ checkpoint = 0
 x = 0.0
 y = -981.0
 [[particle]]
-radius = 0.1
+radius = 0.2
 density = 1.5
 x = 0.5
 y = 2.0
@@ -138,7 +138,7 @@ v = 0.0
 omega = 0.0
 moves = true
 [[particle]]
-radius = 0.1
+radius = 0.2
 density = 1.5
 x = 0.5
 y = 3.0

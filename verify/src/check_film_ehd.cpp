@@ -52,7 +52,7 @@ EhdBounce run_cfd_ehd(const fs::path& dir) {
   cfd::CfdCase c = v.load(file, dir);
   cfd::FilmSettings film;
   film.model = cfd::FilmModel::ehd;
-  film.particle = film.wall = cfd::ElasticSolid{.E = kE, .nu = kNu};  // given, not a table material
+  film.particle = film.wall = cfd::ElasticSolid{.material = {}, .E = kE, .nu = kNu};  // given, not a table material
   const cfd::ParticleSpec& p = c.particles.at(0);
   film.h_f = kHf * p.radius;
   cfd::set_film(c, film);
