@@ -54,6 +54,9 @@ bouncekit_test(unit.bounce_measures SOURCE unit/test_bounce_measures.cpp LABELS 
 bouncekit_test(unit.cfd_vtk SOURCE unit/test_cfd_vtk.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_time_order SOURCE unit/test_cfd_time_order.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_case SOURCE unit/test_cfd_case.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
+# docs/input.md against the keys the case-file parsers accept.
+bouncekit_test(unit.input_doc SOURCE unit/test_input_doc.cpp LABELS unit LIBS bouncekit_cfd bouncekit_reduced bouncekit_core)
+target_compile_definitions(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE BOUNCEKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bouncekit_test(unit.cfd_film SOURCE unit/test_cfd_film.cpp LABELS unit LIBS bouncekit_cfd bouncekit_reduced bouncekit_core)
 bouncekit_test(unit.cfd_case_grid SOURCE unit/test_cfd_case_grid.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_pressure SOURCE unit/test_cfd_pressure.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
@@ -66,6 +69,7 @@ bouncekit_test(unit.cfd_run_observer SOURCE unit/test_cfd_run_observer.cpp LABEL
 bouncekit_test(unit.cfd_prescribed_stop SOURCE unit/test_cfd_prescribed_stop.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.cfd_inertia SOURCE unit/test_cfd_inertia.cpp LABELS unit LIBS bouncekit_cfd bouncekit_core)
 bouncekit_test(unit.verify_run_checks SOURCE unit/test_verify_run_checks.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
+bouncekit_test(unit.verify_convergence SOURCE unit/test_verify_convergence.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 bouncekit_test(unit.verify_case_text SOURCE unit/test_verify_case_text.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)
 target_include_directories(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)
 bouncekit_test(unit.verify_run_once SOURCE unit/test_verify_run_once.cpp LABELS unit LIBS bouncekit_verify bouncekit_core)

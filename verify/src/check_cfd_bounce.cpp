@@ -52,24 +52,14 @@ struct BounceRun {
 
 // Runs verify/cases/<name>.toml with its grid refined from the file's d/h =
 // per_d0 (smallest cell `fine0`, step dt0) to per_d (dt scaled with h).
-BounceRun run_bounce(const std::string& name, double fine0, const std::string& dt0, int per_d0, int per_d,
-                     const fs::path& dir) {
+BounceRun run_bounce(const std::string& name, double fine0, double dt0, int per_d0, int per_d, const fs::path& dir) {
   const fs::path file = fs::path(BOUNCEKIT_CASES_DIR) / (name + ".toml");
-  std::string text = read_text_file(file);
-  for (const auto& [from, to] : scale_grid_and_step(fine0, dt0, double(per_d0) / per_d))
-    replace_once(text, from, to, file);
-  ensure_directory(dir);
-  write_file_atomic(dir / "case.toml", text);
-  const cfd::CfdCase c = cfd::load_case(dir / "case.toml");
-  cfd::RunOptions opt;
-  opt.out = dir / "run";
-  opt.quiet = true;
-  fs::remove_all(opt.out);
-  const auto t0 = std::chrono::steady_clock::now();
-  cfd::run_case(c, opt);
+  const cfd::CfdCase c = CaseVariant{}.scale_grid_and_step(fine0, dt0, double(per_d0) / per_d).load(file, dir);
+  const double seconds = run_loaded_case(c, dir);
+  const fs::path out = dir / "run";
   BounceRun r;
   r.u_in = -c.particles.at(0).u1;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = seconds;
   r.per_d = per_d;
   r.dt = *c.dt;
   r.h_min = c.simple.collision.h_min;
@@ -78,12 +68,12 @@ BounceRun run_bounce(const std::string& name, double fine0, const std::string& d
   r.rho_f = c.density;
   r.rho_p = c.particles[0].density;
   r.mu = c.viscosity;
-  auto ts = read_csv_columns(opt.out / "timeseries.csv");
+  auto ts = read_csv_columns(out / "timeseries.csv");
   r.t = ts.at("t");
   r.h = ts.at("p1_gap");
   r.v = ts.at("p1_u");
   r.min_gap = *std::min_element(r.h.begin(), r.h.end());
-  const FirstContact fc = read_first_contact(opt.out);
+  const FirstContact fc = read_first_contact(out);
   r.contacts = fc.count;
   if (r.contacts > 0) {
     r.t_c = fc.t_start;
@@ -101,31 +91,15 @@ BounceRun run_bounce(const std::string& name, double fine0, const std::string& d
 // h(t) and V(t) of the runs, one data block each, in a two-panel figure (the paper's Fig. 12).
 FigureRef draw_bounce_figure(const CheckContext& ctx, const std::string& stem, const std::string& title,
                              const std::vector<const BounceRun*>& runs, const std::string& caption) {
-  std::string dat = "# bouncekit verify " + stem + ": t [s], h = gap [cm], V [cm/s]; one block per grid\n";
-  char buf[200];
-  for (const BounceRun* r : runs) {
-    for (std::size_t k = 0; k < r->t.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.8g\n", r->t[k], r->h[k], r->v[k]);
-      dat += buf;
-    }
-    dat += "\n\n";
-  }
-  Figure f;
-  f.title = title;
-  f.xlabel = "t [s]";
-  f.ylabel = "h [cm]";
-  f.ylabel2 = "V [cm/s]";
-  f.multiplot_two_rows = true;
-  f.size = "900,800";
-  f.key = "top right";
-  f.preamble = {"set datafile separator ','"};
-  for (int panel = 0; panel < 2; ++panel)
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      f.series.push_back({stem + ".dat", panel == 0 ? "1:2" : "1:3", "CFD, d/h = " + std::to_string(runs[k]->per_d),
-                          "lines lw 2", "index " + std::to_string(k)});
-      f.panel_of.push_back(panel);
-    }
-  return draw_figure(ctx, stem + ".dat", dat, stem + ".png", f, caption);
+  std::vector<TimeSeriesRun> series;
+  for (const BounceRun* r : runs) series.push_back({"CFD, d/h = " + std::to_string(r->per_d), r->t, {r->h, r->v}});
+  return draw_time_series(ctx,
+                          {.stem = stem,
+                           .title = title,
+                           .header = stem + ": t [s], h = gap [cm], V [cm/s]; one block per grid",
+                           .xlabel = "t [s]",
+                           .ylabels = {"h [cm]", "V [cm/s]"}},
+                          series, caption);
 }
 
 }  // namespace
@@ -135,7 +109,7 @@ CheckResult check_cfd_sphere_wall_bounce(const CheckContext& ctx) {
   const std::vector<int> grids = ctx.full ? std::vector<int>{32, 64} : std::vector<int>{16, 32};
   std::vector<BounceRun> runs;
   for (int n : grids)
-    runs.push_back(run_bounce("sphere-wall-bounce", 0.01875, "2e-4", 16, n, base / ("d_over_h_" + std::to_string(n))));
+    runs.push_back(run_bounce("sphere-wall-bounce", 0.01875, 2e-4, 16, n, base / ("d_over_h_" + std::to_string(n))));
   CheckResult res;
   res.run_dir = (base / ("d_over_h_" + std::to_string(grids.back())) / "run").string();
   res.summary = "Steel sphere (d = 0.3, rho_p = 7.8) released from rest in oil (rho_f = 0.935, mu = 0.1), "
@@ -227,5 +201,13 @@ CheckResult check_cfd_sphere_wall_bounce(const CheckContext& ctx) {
   }
   return res;
 }
+
+const CheckRegistration kCfdSphereWallBounce{{
+    .name = "cfd-sphere-wall-bounce",
+    .title = "Steel sphere bouncing on a wall in oil: contact caught at h_min, the jump, approach Re and St against the paper (§4, §5.3, Fig. 12)",
+    .run = check_cfd_sphere_wall_bounce,
+    .cost_s = 25,
+    .area = Area::collisions,
+}};
 
 }  // namespace bouncekit::verify
