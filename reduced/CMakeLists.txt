@@ -2,11 +2,13 @@
 add_library(bouncekit_reduced
   src/gsl.cpp
   src/cvode.cpp
+  src/small_nvector.cpp
   src/brenner.cpp
   src/added_mass.cpp
   src/added_mass_exact.cpp
   src/history.cpp
   src/sphere_wall.cpp
+  src/sphere_wall_ode.cpp
   src/ehd.cpp
   src/ehd_film.cpp
   src/dimensional.cpp

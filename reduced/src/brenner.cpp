@@ -2,8 +2,11 @@
 // cancellation, and the spline table the ODE right-hand side uses.
 #include "bouncekit/reduced/brenner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -111,26 +114,73 @@ BrennerValue brenner(double gap) {
 // [kLowest, kHighest], so the natural end conditions stay away from the range
 // in use. Its accuracy is measured in tests/unit/test_brenner.cpp.
 
-struct BrennerTable::Impl {
-  gsl::Spline q;
+// One interval of the spline: q = y + d (b + d (c + d e)), d = s - s_lo, as GSL's
+// cspline_eval forms it (coeff_calc: b = dy/dx - dx (c_hi + 2 c)/3, e = (c_hi - c)/(3 dx)).
+struct Piece {
+  double s_lo, y, b, c, e;
 };
 
-namespace {
-gsl::Spline build_q_spline(int nodes_per_decade) {
-  const double lo = std::log(BrennerTable::kLowest) - 2.0 * std::log(10.0);
-  const double hi = std::log(BrennerTable::kHighest) + 2.0 * std::log(10.0);
+struct BrennerTable::Impl {
+  std::vector<double> s;  // the nodes, as GSL holds them
+  std::vector<Piece> pieces;
+  double s0 = 0, inv_ds = 0;
+
+  explicit Impl(int nodes_per_decade);
+  // The interval GSL's binary search picks: s[i] <= x < s[i+1] (the last one up to its end).
+  std::size_t interval(double x) const {
+    const std::size_t last = pieces.size() - 1;
+    const double f = (x - s0) * inv_ds;
+    std::size_t i = f <= 0.0 ? 0 : std::min(last, std::size_t(f));
+    while (i > 0 && s[i] > x) --i;
+    while (i < last && s[i + 1] <= x) ++i;
+    return i;
+  }
+};
+
+BrennerTable::Impl::Impl(int nodes_per_decade) {
+  const double lo = std::log(kLowest) - 2.0 * std::log(10.0);
+  const double hi = std::log(kHighest) + 2.0 * std::log(10.0);
   const int n = int(std::ceil((hi - lo) / std::log(10.0) * nodes_per_decade)) + 1;
   std::vector<double> s(n), q(n);
-  for (int i = 0; i < n; ++i) {
-    s[i] = lo + (hi - lo) * double(i) / double(n - 1);
-    const double g = std::exp(s[i]);
-    q[i] = brenner(g).lambda * g / (1.0 + g);
+  for (int i = 0; i < n; ++i) s[i] = lo + (hi - lo) * double(i) / double(n - 1);
+  // The series dominates a short run's cost (0.3 s on one core: 1e5 terms at
+  // the smallest gaps), so the nodes are shared out between the cores, every
+  // T-th to each thread (the cost falls with the gap). Each node is the same
+  // computation whichever thread does it.
+  const int T = int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+  std::vector<std::exception_ptr> failed(T);
+  auto nodes = [&](int first) {
+    try {
+      for (int i = first; i < n; i += T) {
+        const double g = std::exp(s[i]);
+        q[i] = brenner(g).lambda * g / (1.0 + g);
+      }
+    } catch (...) {
+      failed[first] = std::current_exception();
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int k = 1; k < T; ++k) pool.emplace_back(nodes, k);
+    nodes(0);
   }
-  return gsl::Spline(s, q);
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+  const gsl::Spline spline(s, q);
+  // GSL's c_i (half the second derivative at node i; 0 at both ends of a natural spline).
+  std::vector<double> c(n, 0.0);
+  for (int i = 1; i + 1 < n; ++i) c[i] = 0.5 * spline.second_derivative(s[i]);
+  pieces.resize(n - 1);
+  for (int i = 0; i + 1 < n; ++i) {
+    const double dx = s[i + 1] - s[i], dy = q[i + 1] - q[i];
+    pieces[i] = {s[i], q[i], (dy / dx) - dx * (c[i + 1] + 2.0 * c[i]) / 3.0, c[i], (c[i + 1] - c[i]) / (3.0 * dx)};
+  }
+  s0 = s[0];
+  inv_ds = double(n - 1) / (s[n - 1] - s[0]);
+  this->s = std::move(s);
 }
-}  // namespace
 
-BrennerTable::BrennerTable(int nodes_per_decade) : impl_(new Impl{build_q_spline(nodes_per_decade)}) {}
+BrennerTable::BrennerTable(int nodes_per_decade) : impl_(new Impl(nodes_per_decade)) {}
 
 BrennerTable::~BrennerTable() = default;
 
@@ -140,6 +190,11 @@ const BrennerTable& BrennerTable::instance() {
 }
 
 void BrennerTable::lambda_and_slope(double gap, double& lam, double& dlam) const {
+  if (!(gap >= kLowest && gap <= kHighest)) return lambda_and_slope(gap, NAN, lam, dlam);
+  lambda_and_slope(gap, std::log(gap), lam, dlam);
+}
+
+void BrennerTable::lambda_and_slope(double gap, double s, double& lam, double& dlam) const {
   if (!(gap >= kLowest && gap <= kHighest)) {
     // Outside the table: exact and cheap there (asymptote below, few terms above).
     const double dg = 1e-6 * gap;
@@ -147,8 +202,9 @@ void BrennerTable::lambda_and_slope(double gap, double& lam, double& dlam) const
     dlam = (brenner(gap + dg).lambda - brenner(gap - dg).lambda) / (2.0 * dg);
     return;
   }
-  const double s = std::log(gap);
-  const double q = impl_->q(s), dq_ds = impl_->q.derivative(s);
+  const Piece& p = impl_->pieces[impl_->interval(s)];
+  const double d = s - p.s_lo;
+  const double q = p.y + d * (p.b + d * (p.c + d * p.e)), dq_ds = p.b + d * (2.0 * p.c + 3.0 * p.e * d);
   // lambda = q (1 + g)/g;  d lambda/dg = (q'(s) (1 + g) - q) / g^2.
   const double inv_g = 1.0 / gap;
   lam = q * (1.0 + gap) * inv_g;

@@ -12,6 +12,7 @@
 #include <sundials/sundials_context.hpp>
 
 #include "bouncekit/error.hpp"
+#include "small_nvector.hpp"
 
 namespace bouncekit::reduced {
 
@@ -60,9 +61,11 @@ SUNLinearSolver make_eigen_lu(SUNContext ctx) {
 
 struct Cvode::Impl {
   int n;
+  Method method = Method::bdf;
   Rhs rhs;
   Jacobian jac;
   Roots roots;
+  Weights weights;
   int nroots = 0;
   sundials::Context ctx;
   N_Vector y = nullptr;
@@ -103,23 +106,29 @@ struct Cvode::Impl {
     auto* I = static_cast<Impl*>(self);
     return I->roots(t, N_VGetArrayPointer(y), g);
   }
+  static int ewt_cb(N_Vector y, N_Vector w, void* self) {
+    auto* I = static_cast<Impl*>(self);
+    return I->weights(N_VGetArrayPointer(y), N_VGetArrayPointer(w));
+  }
   static void err_cb(int, const char*, const char* function, char* msg, void* self) {
     auto* I = static_cast<Impl*>(self);
     I->last_message = std::string(function) + ": " + msg;
   }
 };
 
-Cvode::Cvode(int n, Rhs rhs, double t0, std::span<const double> y0, DenseSolver solver)
+Cvode::Cvode(int n, Rhs rhs, double t0, std::span<const double> y0, DenseSolver solver, Method method)
     : impl_(std::make_unique<Impl>(n)) {
   auto& I = *impl_;
   I.rhs = std::move(rhs);
+  I.method = method;
   I.t = t0;
   if (static_cast<SUNContext>(I.ctx) == nullptr) throw NumericalError("SUNContext_Create failed");
   if (y0.size() != std::size_t(n)) throw NumericalError("Cvode: initial state has the wrong size");
   I.y = N_VNew_Serial(n, I.ctx);
   if (!I.y) throw NumericalError("N_VNew_Serial failed");
+  use_small_vector_ops(I.y);  // the model sizes: fixed-length arithmetic (small_nvector.hpp)
   for (int i = 0; i < n; ++i) NV_Ith_S(I.y, i) = y0[i];
-  I.mem = CVodeCreate(CV_BDF, I.ctx);
+  I.mem = CVodeCreate(method == Method::adams ? CV_ADAMS : CV_BDF, I.ctx);
   if (!I.mem) throw NumericalError("CVodeCreate failed");
   I.check(CVodeSetErrHandlerFn(I.mem, &Impl::err_cb, &I), "CVodeSetErrHandlerFn");
   I.check(CVodeInit(I.mem, &Impl::rhs_cb, t0, I.y), "CVodeInit");
@@ -146,6 +155,13 @@ void Cvode::set_tolerances(double rtol, std::span<const double> atol) {
   I.check(flag, "CVodeSVtolerances");
 }
 
+void Cvode::set_rhs(Rhs rhs) { impl_->rhs = std::move(rhs); }
+
+void Cvode::set_error_weights(Weights w) {
+  impl_->weights = std::move(w);
+  impl_->check(CVodeWFtolerances(impl_->mem, &Impl::ewt_cb), "CVodeWFtolerances");
+}
+
 void Cvode::set_jacobian(Jacobian jac) {
   impl_->jac = std::move(jac);
   impl_->check(CVodeSetJacFn(impl_->mem, &Impl::jac_cb), "CVodeSetJacFn");
@@ -155,7 +171,8 @@ void Cvode::set_roots(int count, Roots g, std::span<const int> directions) {
   auto& I = *impl_;
   I.roots = std::move(g);
   I.nroots = count;
-  I.check(CVodeRootInit(I.mem, count, &Impl::root_cb), "CVodeRootInit");
+  I.check(CVodeRootInit(I.mem, count, count > 0 ? &Impl::root_cb : nullptr), "CVodeRootInit");
+  if (count == 0) return;
   std::vector<int> dir(directions.begin(), directions.end());
   dir.resize(count, 0);
   I.check(CVodeSetRootDirection(I.mem, dir.data()), "CVodeSetRootDirection");
@@ -179,6 +196,7 @@ Cvode::Status Cvode::step(double tout) {
 
 std::vector<int> Cvode::root_info() const {
   std::vector<int> info(impl_->nroots, 0);
+  if (info.empty()) return info;
   impl_->check(CVodeGetRootInfo(impl_->mem, info.data()), "CVodeGetRootInfo");
   return info;
 }
@@ -189,6 +207,10 @@ void Cvode::reinit(double t0, std::span<const double> y0) {
   I.t = t0;
   I.check(CVodeReInit(I.mem, t0, I.y), "CVodeReInit");
 }
+
+int Cvode::size() const { return impl_->n; }
+
+Cvode::Method Cvode::method() const { return impl_->method; }
 
 double Cvode::t() const { return impl_->t; }
 

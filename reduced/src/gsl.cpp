@@ -61,6 +61,11 @@ double Spline::derivative(double x) const {
   check(gsl_spline_eval_deriv_e(s_, x, nullptr, &v), "gsl_spline_eval_deriv_e");
   return v;
 }
+double Spline::second_derivative(double x) const {
+  double v;
+  check(gsl_spline_eval_deriv2_e(s_, x, nullptr, &v), "gsl_spline_eval_deriv2_e");
+  return v;
+}
 double Spline::xmin() const { return s_->interp->xmin; }
 double Spline::xmax() const { return s_->interp->xmax; }
 
@@ -122,8 +127,12 @@ NonlinearFit fit_nonlinear(std::span<const double> x, std::span<const double> y,
   gsl_vector_view p0 = gsl_vector_view_array(start.data(), p);
   check(gsl_multifit_nlinear_init(&p0.vector, &fdf, w.get()), "gsl_multifit_nlinear_init");
   int info = 0;
-  check(gsl_multifit_nlinear_driver(200, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w.get()),
-        "gsl_multifit_nlinear_driver");
+  const int status = gsl_multifit_nlinear_driver(200, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w.get());
+  // GSL reports a start that no step can improve (the start is the minimum
+  // to working precision: no progress in the first iteration) as
+  // GSL_EMAXITER with info GSL_ENOPROG after one iteration; that start is the answer.
+  const bool start_is_minimum = status == GSL_EMAXITER && info == GSL_ENOPROG && gsl_multifit_nlinear_niter(w.get()) == 1;
+  if (!start_is_minimum) check(status, "gsl_multifit_nlinear_driver");
   std::unique_ptr<gsl_matrix, MatrixFree> covar(gsl_matrix_alloc(p, p));
   gsl_matrix* J = gsl_multifit_nlinear_jac(w.get());
   check(gsl_multifit_nlinear_covar(J, 0.0, covar.get()), "gsl_multifit_nlinear_covar");

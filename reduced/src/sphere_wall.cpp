@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "bouncekit/format.hpp"
 #include "bouncekit/reduced/brenner.hpp"
 #include "bouncekit/reduced/cvode.hpp"
+#include "sphere_wall_ode.hpp"
 
 namespace bouncekit::reduced {
 namespace {
@@ -69,32 +71,7 @@ double SphereWallParams::initial_velocity() const {
 }
 
 namespace {
-// Force and "mass" of the model at (h, U): m dU/dt = F - B (history integral).
-struct Terms {
-  double F, dF_dh, dF_dU, m, dm_dh;
-};
-Terms terms_at(const SphereWallParams& p, const BrennerTable& table, double h, double U, bool derivatives) {
-  const double inv_R = 1.0 / p.rho_ratio;
-  double lam = 1.0, dlam = 0.0;
-  if (p.wall_drag) table.lambda_and_slope(h, lam, dlam);
-  Terms t{};
-  t.m = p.St_t * (1.0 + p.added_mass.value(h) * inv_R);
-  t.F = -(p.gravity + lam * U);
-  double cm1 = 0.0;
-  if (p.added_mass_gradient || derivatives) cm1 = p.added_mass.slope(h);
-  const double k = 0.5 * p.St_t * inv_R;  // (St_t / 2R) C_M' U^2
-  if (p.added_mass_gradient) t.F -= k * cm1 * U * U;
-  if (derivatives) {
-    t.dm_dh = p.St_t * cm1 * inv_R;
-    t.dF_dh = -dlam * U;
-    t.dF_dU = -lam;
-    if (p.added_mass_gradient) {
-      t.dF_dh -= k * p.added_mass.curvature(h) * U * U;
-      t.dF_dU -= 2.0 * k * cm1 * U;
-    }
-  }
-  return t;
-}
+using detail::Variable;
 
 double run_time_estimate(const SphereWallParams& p) {
   const double U0 = std::abs(p.initial_velocity());
@@ -103,7 +80,7 @@ double run_time_estimate(const SphereWallParams& p) {
 }  // namespace
 
 double sphere_wall_acceleration(const SphereWallParams& p, double h, double U, double history_integral) {
-  const Terms t = terms_at(p, BrennerTable::instance(), h, U, false);
+  const detail::Terms t = detail::terms_at(p, BrennerTable::instance(), h, U, false);
   const double B = p.history.enabled ? history_coefficient(p.St_t, p.rho_ratio) : 0.0;
   return (t.F - B * history_integral) / t.m;
 }
@@ -117,181 +94,326 @@ HistoryKernel history_kernel_for(const SphereWallParams& p) {
   return fit_history_kernel(t_min, t_max, p.history.nodes_per_decade);
 }
 
-SphereWallResult simulate(const SphereWallParams& p) {
-  p.validate();
-  const BrennerTable& table = BrennerTable::instance();
-  const double inv_R = 1.0 / p.rho_ratio;
+namespace {
 
-  // State y = (h, U, z_1..z_K): the z_i are the history states (none without
-  // the history force), dz_i/dt = dU/dt - z_i/tau_i.
-  HistoryKernel kernel;
-  if (p.history.enabled) kernel = history_kernel_for(p);
-  const int nz = int(kernel.w.size());
-  const int n = 2 + nz;
-  const double B = p.history.enabled ? history_coefficient(p.St_t, p.rho_ratio) : 0.0;
-  auto history_integral = [&](const double* y) {
-    double I = 0.0;
-    for (int i = 0; i < nz; ++i) I += kernel.w[i] * y[2 + i];
-    return I;
+// The events, located as roots: contact (h falls through h_min), apex (U
+// falls through 0), the extremum of |U| on the way down (the peak: dU/dt rises
+// through 0), t_end. A phase carries only those that can happen in it (a
+// root function costs a dense-output evaluation every step): in time the
+// first three; in the gap approaching the peak and t_end, its end point being
+// the contact; in the gap receding t_end alone. The peak is off while the
+// sphere starts at (or above) its local terminal velocity: then dU/dt starts
+// at ~0 and never changes sign, V_inf = |U0|, and a root function that is
+// zero at t0 would only confuse the root finder. It is switched on at the
+// first contact. A change of variable or method is no root: it is decided
+// after each step (where it happens does not matter; change_scheme).
+enum class Root { contact, apex, peak, time_end };
+
+// One run of simulate(): CVODE over phases of the motion, each in time or in
+// the gap (sphere_wall_ode.hpp) and with Adams-Moulton or BDF, restarted at
+// each contact and each change of variable or method. Measured over the
+// bench grid (docs/performance.md): eq 5.5 in the gap form with Adams
+// (orders to 12) takes 339 steps a run against 1028 for BDF in time, and 669
+// for BDF in the gap form. Where the film's relaxation is fast against the
+// motion (the quasi-static drainage, a start from rest) Adams is held to
+// small steps by its stability: there BDF (h_min 1e-10, St_t 5: 641 278 steps
+// with Adams, 4154 with BDF in time). The history states add relaxation
+// modes down to tau ~ 1e-7, stiff throughout: BDF in time there (St 58,
+// h_min 1e-4: 4989 steps; 6206 in the gap form, 109 000 with Adams).
+class Run {
+ public:
+  // adams, bdf: CVODE memories from an earlier run to reuse where they fit (SphereWallSolver), or empty.
+  Run(const SphereWallParams& p, const HistoryKernel& kernel, std::optional<Cvode>& adams, std::optional<Cvode>& bdf)
+      : p_(p), ode_(p, kernel), n_(ode_.size()), phys_(n_), Y_(n_), gap_form_(!p.history.enabled), memory_{&adams, &bdf} {
+    // Time limit: far beyond any physical approach (Stokes drainage brings
+    // the gap down by e per unit time), so hitting it means something is wrong.
+    t_approach_ = 1e3 * (p.h0 + 50.0) * (1.0 + p.St_t);  // per bounce
+    t_limit_ = t_approach_ * p.bounces;
+  }
+  SphereWallResult go();
+
+ private:
+  struct Scheme {
+    bool gap = false, adams = false;
+    bool operator==(const Scheme&) const = default;
   };
+  const SphereWallParams& p_;
+  detail::SphereWallOde ode_;
+  int n_;
+  std::vector<double> phys_, Y_;  // phys_ = (h, U, z): the state after the last step
+  bool gap_form_;  // else in time throughout, with BDF
+  double t_ = 0.0, tout_ = 0.0, t_approach_ = 0.0, t_limit_ = 0.0;
+  std::array<std::optional<Cvode>*, 2> memory_;  // Adams, BDF
+  std::array<bool, 2> bound_{false, false};       // memory_[i] is this run's (callbacks bound to this Run)
+  Cvode* cv_ = nullptr;                          // the current phase's
+  Scheme scheme_;
+  std::vector<Root> roots_;  // those of the current phase, in CVODE's order
+  bool track_peak_ = false, awaiting_apex_ = false, reached_end_ = false;
+  double V_inf_ = 0.0, camera_deadline_ = -1.0;
+  int contacts_ = 0;
+  long steps_ = 0, rhs_evals_ = 0;  // of the phases before the current one (CVODE's counters restart)
+  Bounce current_;
+  SphereWallResult out_;
 
-  // A gap below h_min can only appear inside a rejected trial step; lambda is
-  // still defined there down to kMinGap.
-  auto rhs = [&](double, const double* y, double* f) -> int {
-    if (!(y[0] > kMinGap) || !std::isfinite(y[1])) return 1;  // recoverable: CVODE cuts the step
-    const Terms t = terms_at(p, table, y[0], y[1], false);
-    f[0] = y[1];
-    f[1] = (t.F - B * history_integral(y)) / t.m;
-    for (int i = 0; i < nz; ++i) f[2 + i] = f[1] - y[2 + i] / kernel.tau[i];
-    return 0;
+  bool gap_phase() const { return scheme_.gap; }
+  Scheme choose(double h, double U, double ln_h, const Scheme* now) const;
+  void start_phase(double t, const std::vector<double>& phys, Scheme scheme);
+  Cvode& memory(bool adams, double x);
+  void set_roots(bool gap, bool toward);
+  int roots(double x, const double* Y, double* g);
+  void record(double t, const double* phys);
+  void contact();
+  void root_event();
+  void change_scheme();
+};
+
+// The gap form needs U away from zero (the drag a fraction of the weight,
+// with a hysteresis: no restart after restart where the drag hovers) and,
+// approaching, the contact still ahead by more than round-off. Adams where
+// the film's relaxation is slow against the motion, BDF where it is fast
+// (again with a hysteresis). `now`: the current phase's scheme, null for a new start.
+Run::Scheme Run::choose(double h, double U, double ln_h, const Scheme* now) const {
+  if (!gap_form_) return {};
+  const auto r = ode_.regime(h, U, ln_h);
+  Scheme s;
+  const double drag = now && now->gap ? detail::kGapLeaveDrag : detail::kGapEnterDrag;
+  s.gap = U != 0.0 && (U > 0.0 || h > p_.h_min * (1.0 + 1e-9)) && r.drag >= drag * ode_.weight();
+  const double stiff = now && !now->adams ? detail::kStiffLeave : detail::kStiffEnter;
+  s.adams = r.stiffness < stiff;
+  return s;
+}
+
+// The phase's CVODE memory, re-initialised at (x, Y_): created for this size
+// and method if the one held does not fit.
+Cvode& Run::memory(bool adams, double x) {
+  std::optional<Cvode>& m = *memory_[adams ? 0 : 1];
+  bool& bound = bound_[adams ? 0 : 1];
+  if (cv_) {
+    steps_ += cv_->num_steps();
+    rhs_evals_ += cv_->num_rhs_evals();
+  }
+  if (bound) {
+    m->reinit(x, Y_);
+    return *m;
+  }
+  const auto method = adams ? Cvode::Method::adams : Cvode::Method::bdf;
+  auto rhs = [this](double s, const double* y, double* f) { return ode_.rhs(s, y, f); };
+  if (m && m->size() == n_ && m->method() == method) {
+    m->set_rhs(rhs);
+    m->reinit(x, Y_);
+  } else {
+    m.emplace(n_, rhs, x, Y_, Cvode::DenseSolver::sundials, method);
+    m->set_max_steps(2'000'000);
+  }
+  m->set_error_weights([this](const double* y, double* w) { return ode_.weights(y, w); });
+  m->set_jacobian([this](double s, const double* y, const double*, double* J) { return ode_.jacobian(s, y, J); });
+  bound = true;
+  return *m;
+}
+
+void Run::start_phase(double t, const std::vector<double>& phys, Scheme scheme) {
+  const bool toward = phys[1] < 0.0;
+  scheme_ = scheme;
+  ode_.set_phase(scheme.gap ? Variable::gap : Variable::time, toward ? -1.0 : 1.0);
+  double x = 0.0;
+  ode_.to_integration(t, phys.data(), x, Y_.data());
+  cv_ = &memory(scheme.adams, x);
+  set_roots(scheme.gap, toward);
+  if (scheme.gap) {
+    const double x_end = toward ? -std::log(p_.h_min) : x + 50.0;  // the contact; or far beyond any apex
+    cv_->set_stop_time(x_end);  // also replaces a stop left from an earlier phase
+    tout_ = x_end;
+  } else {
+    cv_->set_stop_time(p_.t_end ? *p_.t_end : 1e300);
+    tout_ = 2.0 * t_approach_;  // independent of p.bounces: same steps for bounce 1
+  }
+}
+
+void Run::set_roots(bool gap, bool toward) {
+  roots_.clear();
+  std::vector<int> directions;
+  auto add = [&](Root r, int direction) {
+    roots_.push_back(r);
+    directions.push_back(direction);
   };
-  auto jac = [&](double, const double* y, const double*, double* J) -> int {
-    if (!(y[0] > kMinGap)) return 1;
-    const Terms t = terms_at(p, table, y[0], y[1], true);
-    const double force = t.F - B * history_integral(y);
-    std::fill(J, J + std::size_t(n) * std::size_t(n), 0.0);
-    // Row 1 (dU/dt): d/dh, d/dU, d/dz_j.
-    std::vector<double> row(n, 0.0);
-    row[0] = t.dF_dh / t.m - force * t.dm_dh / (t.m * t.m);
-    row[1] = t.dF_dU / t.m;
-    for (int j = 0; j < nz; ++j) row[2 + j] = -B * kernel.w[j] / t.m;
-    J[0 + n * 1] = 1.0;  // d(dh/dt)/dU
-    for (int j = 0; j < n; ++j) {
-      J[1 + n * j] = row[j];
-      for (int i = 0; i < nz; ++i) J[(2 + i) + n * j] = row[j];  // dz_i/dt = dU/dt - z_i/tau_i
-    }
-    for (int i = 0; i < nz; ++i) J[(2 + i) + n * (2 + i)] -= 1.0 / kernel.tau[i];
-    return 0;
-  };
-  // g0: contact (h falls through h_min); g1: apex (U falls through 0);
-  // g2: extremum of |U| on the way down (dU/dt rises through 0). g2 is off
-  // while the sphere starts at (or above) its local terminal velocity: then
-  // dU/dt starts at ~0 and never changes sign, V_inf = |U0|, and a root
-  // function that is zero at t0 would only confuse the root finder. It is
-  // switched on at the first contact, where the integration restarts anyway.
-  std::vector<double> y0(n, 0.0);
-  y0[0] = p.h0;
-  y0[1] = p.initial_velocity();
-  const double gravity_scale = std::max(p.gravity, 1e-300) / (p.St_t * (1.0 + p.added_mass.value(p.h0) * inv_R));
-  bool track_peak = sphere_wall_acceleration(p, y0[0], y0[1]) < -1e-6 * gravity_scale;
-  std::vector<double> fbuf(n);
-  auto roots = [&](double, const double* y, double* g) -> int {
-    if (rhs(0.0, y, fbuf.data()) != 0) return 1;
-    g[0] = y[0] - p.h_min;
-    g[1] = y[1];
-    g[2] = track_peak ? fbuf[1] : 1.0;
-    return 0;
-  };
+  if (!gap) add(Root::contact, -1), add(Root::apex, -1);
+  if (track_peak_ && (!gap || toward)) add(Root::peak, +1);
+  if (gap && p_.t_end) add(Root::time_end, +1);  // in time it is the stop time
+  cv_->set_roots(int(roots_.size()), [this](double s, const double* y, double* g) { return roots(s, y, g); },
+                 directions);
+}
 
-  Cvode ode(n, rhs, 0.0, y0);
-  // Gap errors are held to rtol of h_min; velocity errors (and the history
-  // states, which are velocities) to rtol of the smallest velocity that
-  // matters: 1e-3 V_t near the rebound threshold, or the quasi-static drainage
-  // velocity ~ h_min V_t/a when that is smaller.
-  std::vector<double> atol(n, p.rtol * std::min(1e-3, p.h_min));
-  atol[0] = p.rtol * p.h_min;
-  ode.set_tolerances(p.rtol, atol);
-  ode.set_jacobian(jac);
-  const std::array<int, 3> dirs{-1, -1, +1};
-  ode.set_roots(3, roots, dirs);
-  ode.set_max_steps(2'000'000);
-  if (p.t_end) ode.set_stop_time(*p.t_end);
-
-  SphereWallResult out;
-  auto record = [&](double t, const double* y) {
-    if (!p.record_trajectory && std::isnan(p.camera_dt)) return;
-    if (rhs(t, y, fbuf.data()) != 0) fbuf[1] = NAN;
-    out.trajectory.push_back({t, y[0], y[1], fbuf[1]});
-  };
-  record(0.0, y0.data());
-
-  // Time limit: far beyond any physical approach (Stokes drainage brings the
-  // gap down by e per unit time), so hitting it means something is wrong.
-  const double t_approach = 1e3 * (p.h0 + 50.0) * (1.0 + p.St_t);  // per bounce; also CVODE's tout
-  const double t_limit = t_approach * p.bounces;
-  double V_inf = std::max(0.0, -y0[1]);
-  double camera_deadline = -1.0;
-  int contacts = 0;
-  long steps_before_reinit = 0, rhs_before_reinit = 0;  // CVODE counters restart at each re-init
-  Bounce current;
-  bool awaiting_apex = false;
-
-  while (true) {
-    const bool done = !awaiting_apex && contacts >= p.bounces && ode.t() >= camera_deadline;
-    if (done || out.at_rest || (p.t_end && ode.t() >= *p.t_end)) break;
-    if (ode.t() > t_limit) {
-      throw NumericalError("reduced model: no " + std::string(awaiting_apex ? "apex" : "contact") +
-                           " by t = " + num(ode.t()) + " (h = " + num(ode.y()[0]) + ", U = " + num(ode.y()[1]) +
-                           "); St_t = " + num(p.St_t) + ", hmin = " + num(p.h_min));
-    }
-    const auto status = ode.step(2.0 * t_approach);  // independent of p.bounces: same steps for bounce 1
-    const double t = ode.t(), h = ode.y()[0], U = ode.y()[1];
-    if (!std::isfinite(h) || !std::isfinite(U))
-      throw NumericalError("reduced model: non-finite state at t = " + num(t));
-    record(t, ode.y().data());
-    if (U < 0.0) V_inf = std::max(V_inf, -U);
-    if (status != Cvode::Status::root) continue;
-
-    const auto info = ode.root_info();
-    using K = Event::Kind;
-    out.events.push_back({info[0] ? K::contact : (info[1] ? K::apex : K::peak), t, h, U});
-    if (info[0] != 0) {
-      // Contact: the velocity jump of the dry collision, then restart at h_min exactly.
-      ++contacts;
-      current = Bounce{};
-      current.V_inf = V_inf;
-      current.V_impact = -U;
-      current.V_rebound = p.e_dc * current.V_impact;
-      current.t_contact = t;
-      current.St = p.St_t * V_inf;
-      current.St_star = p.St_t * (1.0 + 0.5 * inv_R) * V_inf;
-      current.eps = current.V_rebound / V_inf;
-      current.eps_over_edc = p.e_dc > 0.0 ? current.eps / p.e_dc : 0.0;
-      // The jump U- -> U+ is an impulsive acceleration: every history state
-      // z_i gains Delta U (history.hpp).
-      std::vector<double> yplus(ode.y().begin(), ode.y().end());
-      yplus[0] = p.h_min;
-      yplus[1] = current.V_rebound;
-      for (int i = 0; i < nz; ++i) yplus[2 + i] += current.V_rebound - U;
-      if (current.V_rebound <= 0.0) {
-        // e_dc = 0: the particle stops dead on its roughness.
-        current.rebound = false;
-        current.eps = current.eps_over_edc = 0.0;
-        out.at_rest = true;
-        out.bounces.push_back(current);
+int Run::roots(double x, const double* Y, double* g) {
+  double t = 0.0;
+  ode_.to_physical(x, Y, t, phys_.data());  // phys_ is rewritten after every step anyway
+  const double h = phys_[0], U = phys_[1];
+  if (!(h > kMinGap) || !std::isfinite(U)) return 1;
+  for (std::size_t k = 0; k < roots_.size(); ++k) {
+    switch (roots_[k]) {
+      case Root::contact: g[k] = h - p_.h_min; break;
+      case Root::apex: g[k] = U; break;
+      case Root::peak:
+        g[k] = track_peak_ ? ode_.acceleration(h, U, phys_.data() + 2, gap_phase() ? ode_.sigma() * x : NAN) : 1.0;
         break;
-      }
-      track_peak = true;
-      steps_before_reinit += ode.num_steps();
-      rhs_before_reinit += ode.num_rhs_evals();
-      ode.reinit(t, yplus);
-      record(t, yplus.data());
-      if (!std::isnan(p.camera_dt) && contacts <= p.bounces) camera_deadline = t + p.camera_dt;
-      awaiting_apex = p.gravity > 0.0;  // without gravity nothing brings the sphere back: no apex
-      if (!awaiting_apex) out.bounces.push_back(current);
-    } else if (info[1] != 0 && awaiting_apex) {
+      case Root::time_end: g[k] = t - *p_.t_end; break;
+    }
+  }
+  return 0;
+}
+
+void Run::record(double t, const double* phys) {
+  if (!p_.record_trajectory && std::isnan(p_.camera_dt)) return;
+  const double h = phys[0], U = phys[1];
+  const double a = h > kMinGap && std::isfinite(U) ? ode_.acceleration(h, U, phys + 2) : NAN;
+  out_.trajectory.push_back({t, h, U, a});
+}
+
+// The velocity jump of the dry collision, then a restart at h_min exactly.
+void Run::contact() {
+  const double U = phys_[1];
+  out_.events.push_back({Event::Kind::contact, t_, phys_[0], U});
+  ++contacts_;
+  current_ = Bounce{};
+  current_.V_inf = V_inf_;
+  current_.V_impact = -U;
+  current_.V_rebound = p_.e_dc * current_.V_impact;
+  current_.t_contact = t_;
+  current_.St = p_.St_t * V_inf_;
+  current_.St_star = p_.St_t * (1.0 + 0.5 / p_.rho_ratio) * V_inf_;
+  current_.eps = current_.V_rebound / V_inf_;
+  current_.eps_over_edc = p_.e_dc > 0.0 ? current_.eps / p_.e_dc : 0.0;
+  if (current_.V_rebound <= 0.0) {
+    // e_dc = 0: the particle stops dead on its roughness.
+    current_.rebound = false;
+    current_.eps = current_.eps_over_edc = 0.0;
+    out_.at_rest = true;
+    out_.bounces.push_back(current_);
+    return;
+  }
+  // The jump U- -> U+ is an impulsive acceleration: every history state z_i gains Delta U (history.hpp).
+  std::vector<double> plus = phys_;
+  plus[0] = p_.h_min;
+  plus[1] = current_.V_rebound;
+  for (int i = 2; i < n_; ++i) plus[i] += current_.V_rebound - U;
+  track_peak_ = true;
+  start_phase(t_, plus, choose(plus[0], plus[1], NAN, nullptr));
+  phys_ = plus;
+  record(t_, plus.data());
+  if (!std::isnan(p_.camera_dt) && contacts_ <= p_.bounces) camera_deadline_ = t_ + p_.camera_dt;
+  awaiting_apex_ = p_.gravity > 0.0;  // without gravity nothing brings the sphere back: no apex
+  if (!awaiting_apex_) out_.bounces.push_back(current_);
+}
+
+void Run::root_event() {
+  const auto info = cv_->root_info();
+  auto fired = [&](Root r) {
+    for (std::size_t k = 0; k < roots_.size(); ++k)
+      if (roots_[k] == r) return info[k] != 0;
+    return false;
+  };
+  const double h = phys_[0], U = phys_[1];
+  using K = Event::Kind;
+  if (fired(Root::contact)) return contact();
+  if (fired(Root::time_end)) reached_end_ = true;
+  if (fired(Root::apex)) {
+    out_.events.push_back({K::apex, t_, h, U});
+    if (awaiting_apex_) {
       // Apex of the rebound: the next approach starts here.
-      current.t_apex = t;
-      current.h_apex = h;
-      if (h - p.h_min < p.h_min) {
-        current.rebound = false;  // cannot clear its own roughness: rests at h_min
-        current.eps = current.eps_over_edc = 0.0;
-        out.at_rest = true;
+      current_.t_apex = t_;
+      current_.h_apex = h;
+      if (h - p_.h_min < p_.h_min) {
+        current_.rebound = false;  // cannot clear its own roughness: rests at h_min
+        current_.eps = current_.eps_over_edc = 0.0;
+        out_.at_rest = true;
       }
-      out.bounces.push_back(current);
-      awaiting_apex = false;
-      V_inf = 0.0;
-    } else if (info[1] != 0) {
-      V_inf = 0.0;  // apex of an upward launch (U0 > 0): the approach starts here
-    } else if (info[2] != 0 && U < 0.0) {
-      V_inf = std::max(V_inf, -U);  // located maximum of |U| on the way down
+      out_.bounces.push_back(current_);
+      awaiting_apex_ = false;
+    }
+    V_inf_ = 0.0;  // the approach starts here (also after an upward launch, U0 > 0)
+  } else if (fired(Root::peak)) {
+    out_.events.push_back({K::peak, t_, h, U});
+    if (U < 0.0) {
+      V_inf_ = std::max(V_inf_, -U);  // located maximum of |U| on the way down
       // One maximum per approach; in the quasi-static drainage that follows
       // dU/dt hovers near zero and must not generate roots.
-      track_peak = false;
+      track_peak_ = false;
     }
-    if (out.events.size() > 100u * std::size_t(p.bounces) + 100u)
-      throw NumericalError("reduced model: " + std::to_string(out.events.size()) + " root events by t = " + num(t) +
-                           " (h = " + num(h) + ", U = " + num(U) + "): the event logic is not converging");
+  }
+  if (out_.events.size() > 100u * std::size_t(p_.bounces) + 100u)
+    throw NumericalError("reduced model: " + std::to_string(out_.events.size()) + " root events by t = " + num(t_) +
+                         " (h = " + num(h) + ", U = " + num(U) + "): the event logic is not converging");
+}
+
+// After each step: another variable or method where choose() asks for it.
+void Run::change_scheme() {
+  const Scheme next = choose(phys_[0], phys_[1], gap_phase() ? ode_.sigma() * cv_->t() : NAN, &scheme_);
+  if (!(next == scheme_)) start_phase(t_, phys_, next);
+}
+
+SphereWallResult Run::go() {
+  phys_[0] = p_.h0;
+  phys_[1] = p_.initial_velocity();
+  const double gravity_scale = std::max(p_.gravity, 1e-300) / (p_.St_t * (1.0 + p_.added_mass.value(p_.h0) / p_.rho_ratio));
+  track_peak_ = sphere_wall_acceleration(p_, phys_[0], phys_[1]) < -1e-6 * gravity_scale;
+  V_inf_ = std::max(0.0, -phys_[1]);
+  start_phase(0.0, phys_, choose(phys_[0], phys_[1], NAN, nullptr));
+  record(0.0, phys_.data());
+  while (true) {
+    const bool done = !awaiting_apex_ && contacts_ >= p_.bounces && t_ >= camera_deadline_;
+    if (done || out_.at_rest || reached_end_ || (p_.t_end && t_ >= *p_.t_end)) break;
+    if (t_ > t_limit_)
+      throw NumericalError("reduced model: no " + std::string(awaiting_apex_ ? "apex" : "contact") + " by t = " +
+                           num(t_) + " (h = " + num(phys_[0]) + ", U = " + num(phys_[1]) + "); St_t = " +
+                           num(p_.St_t) + ", hmin = " + num(p_.h_min));
+    const auto status = cv_->step(tout_);
+    ode_.to_physical(cv_->t(), cv_->y().data(), t_, phys_.data());
+    const double U = phys_[1];
+    if (!std::isfinite(phys_[0]) || !std::isfinite(U) || !std::isfinite(t_))
+      throw NumericalError("reduced model: non-finite state at t = " + num(t_));
+    record(t_, phys_.data());
+    if (U < 0.0) V_inf_ = std::max(V_inf_, -U);
+    if (status == Cvode::Status::stop_time && gap_phase() && ode_.sigma() < 0.0) {
+      contact();
+      continue;
+    }
+    if (status == Cvode::Status::root) root_event();
+    if (gap_form_ && !out_.at_rest) change_scheme();
+  }
+  out_.steps = steps_ + cv_->num_steps();
+  out_.rhs_evals = rhs_evals_ + cv_->num_rhs_evals();
+  out_.t_final = t_;
+  return std::move(out_);
+}
+
+}  // namespace
+
+struct SphereWallSolver::Impl {
+  std::optional<Cvode> adams, bdf;
+};
+
+SphereWallSolver::SphereWallSolver() : impl_(std::make_unique<Impl>()) {}
+SphereWallSolver::~SphereWallSolver() = default;
+SphereWallSolver::SphereWallSolver(SphereWallSolver&&) noexcept = default;
+SphereWallSolver& SphereWallSolver::operator=(SphereWallSolver&&) noexcept = default;
+
+SphereWallResult simulate(const SphereWallParams& p) {
+  SphereWallSolver solver;
+  return solver.simulate(p);
+}
+
+SphereWallResult SphereWallSolver::simulate(const SphereWallParams& p) {
+  p.validate();
+  (void)BrennerTable::instance();
+  HistoryKernel kernel;
+  if (p.history.enabled) kernel = history_kernel_for(p);
+  SphereWallResult out;
+  try {
+    Run run(p, kernel, impl_->adams, impl_->bdf);
+    out = run.go();
+  } catch (...) {
+    impl_->adams.reset();  // a failed run leaves no memory half-way for the next
+    impl_->bdf.reset();
+    throw;
   }
 
   if (!std::isnan(p.camera_dt)) {
@@ -305,13 +427,10 @@ SphereWallResult simulate(const SphereWallParams& p) {
     out.bounces.resize(p.bounces);  // extras seen while waiting for the camera
     out.at_rest = !out.bounces.back().rebound;  // at_rest describes the last reported bounce
   }
-  out.steps = steps_before_reinit + ode.num_steps();
-  out.rhs_evals = rhs_before_reinit + ode.num_rhs_evals();
-  out.t_final = ode.t();
   if (p.history.enabled) {
     out.history.used = true;
-    out.history.terms = nz;
-    out.history.coefficient = B;
+    out.history.terms = int(kernel.w.size());
+    out.history.coefficient = history_coefficient(p.St_t, p.rho_ratio);
     out.history.t_min = kernel.t_min;
     out.history.t_max = kernel.t_max;
     out.history.kernel_error_fit = kernel.max_rel_error(kernel.t_min, kernel.t_max, 1000);

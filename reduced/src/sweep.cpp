@@ -76,13 +76,14 @@ std::vector<SweepRow> run_sweep(const std::vector<double>& St_t, const std::vect
   std::atomic<bool> failed{false};
   std::mutex failure_mutex;
   auto worker = [&] {
+    SphereWallSolver solver;  // one CVODE memory per thread, re-initialised run after run
     for (std::size_t k; (k = next.fetch_add(1)) < total;) {
       try {
         SphereWallParams p = base;
         p.St_t = rows[k].St_t;
         p.h_min = rows[k].h_min;
         p.record_trajectory = false;
-        const SphereWallResult r = simulate(p);
+        const SphereWallResult r = solver.simulate(p);
         rows[k].bounce = r.bounces.front();
         rows[k].at_rest = r.at_rest;
         rows[k].steps = r.steps;

@@ -3,7 +3,8 @@
 // with reduced/: GSL's explicit rk8pd (Dormand-Prince 8(9)) at 1e-12, lambda
 // summed directly from the series in long double, contact and apex located
 // by Newton iteration on single steps of the same Runge-Kutta method.
-// bouncekit's simulate() must reproduce its eps and V_impact to 1e-4.
+// bouncekit's simulate() must reproduce its eps and V_impact to 1e-4, and eps
+// to 1e-7 absolute at its default rtol 1e-10 (issue 28).
 //
 // Nondimensional: dh/dt = U, dU/dt = -(1 + lambda(h) U) / (St_t (1 + C_M(h)/R)),
 // from h0 = 20 at U0 = -1/lambda(h0); contact at h = h_min, U+ = -e_dc U-.
@@ -261,8 +262,8 @@ void compare_grid(double R) {
         BOOST_TEST(bk.at_rest == o.at_rest);
         BOOST_TEST(b.rebound == !o.at_rest);
         // Comparison tolerance (the issue's): 1e-4 relative. Both sides are far
-        // more accurate (bouncekit ~2e-7 from its rtol 1e-10, see
-        // tolerance_independence; this side ~1e-11), so 1e-4 is a loose ceiling.
+        // more accurate (bouncekit ~2e-9, the error of its lambda table, see
+        // test_brenner and tolerance_independence; this side ~1e-11), so 1e-4 is a loose ceiling.
         const double dV = rel_err(b.V_impact, o.V_impact);
         BOOST_TEST(dV <= 1e-4);
         worst.V_impact = std::max(worst.V_impact, dV);
@@ -309,6 +310,8 @@ void compare_grid(double R) {
         } else {
           const double de = rel_err(b.eps, own_eps);
           BOOST_TEST(de <= 1e-4);
+          // Issue 28's requirement on the fast integration (rtol 1e-10): eps within 1e-7 of this implementation.
+          BOOST_TEST(std::abs(b.eps - own_eps) <= 1e-7);
           worst.eps = std::max(worst.eps, de);
         }
       }

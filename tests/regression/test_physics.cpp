@@ -37,7 +37,7 @@ Bounce first(const SphereWallParams& p) { return simulate(p).bounces.at(0); }
 // More inertia, more rebound: eps rises with St_t at fixed roughness (Fig. 19).
 // Where the sphere rests (eps = 0) the sequence may stay at 0; once it
 // rebounds it must rise strictly. The step between neighbours is >= 1e-3
-// here, far above the integration error (~1e-7, see tolerance_independence).
+// here, far above the integration error (~1e-10, see tolerance_independence).
 BOOST_DATA_TEST_CASE(eps_rises_with_stokes, bdata::make({1e-5, 1e-4, 1e-3, 1e-2}), h_min) {
   double previous = -1.0;
   int rebounds = 0;
@@ -101,7 +101,7 @@ BOOST_DATA_TEST_CASE(stokes_number_identities,
 }
 
 // Tolerance independence: eps at the default rtol 1e-10 against rtol 1e-12.
-// The difference documents the default's accuracy (measured <= 1.7e-7).
+// The difference documents the default's accuracy (measured <= 4.2e-11).
 BOOST_DATA_TEST_CASE(tolerance_independence,
                      bdata::make({10.0, 30.0, 58.0, 300.0, 1000.0}) * bdata::make({1e-5, 1e-3, 1e-2}), St, h_min) {
   SphereWallParams p = params(St, h_min);

@@ -31,6 +31,9 @@ double brenner_far_field(double gap);            // 1 + (9/8) a/(a+gap), method 
 // lambda(gap) and d lambda / d gap for the ODE right-hand side: a natural
 // cubic spline of q = lambda * gap / (1 + gap) in s = ln(gap), built once
 // (q is smooth and O(1) over the whole range). Exact evaluation outside the table.
+// The nodes are uniform in s, so a point's interval is found by one division,
+// not a search; the cubic on it is GSL's own, coefficient for coefficient,
+// so the values are those of gsl_spline_eval bit for bit.
 class BrennerTable {
  public:
   static const BrennerTable& instance();  // built on first use, thread-safe
@@ -42,6 +45,8 @@ class BrennerTable {
   double lambda(double gap) const;
   // lambda and its derivative with respect to gap.
   void lambda_and_slope(double gap, double& lambda, double& dlambda_dgap) const;
+  // The same where ln(gap) is known already (the ODE's gap variable).
+  void lambda_and_slope(double gap, double ln_gap, double& lambda, double& dlambda_dgap) const;
 
   static constexpr double kLowest = 1e-8;   // table range (gap/a)
   static constexpr double kHighest = 1e3;

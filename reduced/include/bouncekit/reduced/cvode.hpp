@@ -18,6 +18,8 @@ class Cvode {
   // J is dense column-major: J[i + n*j] = d f_i / d y_j.
   using Jacobian = std::function<int(double t, const double* y, const double* fy, double* J)>;
   using Roots = std::function<int(double t, const double* y, double* g)>;
+  // Error weights w_i (> 0) for the state y, in place of rtol/atol (CVodeWFtolerances).
+  using Weights = std::function<int(const double* y, double* w)>;
 
   enum class Status { step, root, stop_time };
 
@@ -26,17 +28,27 @@ class Cvode {
   // where SUNDIALS' factorisation dominates the run time).
   enum class DenseSolver { sundials, eigen_lu };
 
-  // BDF with a dense direct linear solver (the problems here are tiny and stiff near contact).
-  Cvode(int n, Rhs rhs, double t0, std::span<const double> y0, DenseSolver solver = DenseSolver::sundials);
+  // The linear multistep family: BDF (orders 1-5, for stiff problems) or
+  // Adams-Moulton (orders 1-12: fewer steps on smooth, mildly stiff ones).
+  // Both iterate with Newton's method on the dense direct linear solver.
+  enum class Method { bdf, adams };
+
+  Cvode(int n, Rhs rhs, double t0, std::span<const double> y0, DenseSolver solver = DenseSolver::sundials,
+        Method method = Method::bdf);
   ~Cvode();
   Cvode(Cvode&&) noexcept;
   Cvode& operator=(Cvode&&) noexcept;
   Cvode(const Cvode&) = delete;
   Cvode& operator=(const Cvode&) = delete;
 
+  void set_rhs(Rhs rhs);  // another right-hand side of the same size (before a reinit)
   void set_tolerances(double rtol, std::span<const double> atol);
+  // The local error test then asks for ||e_i w_i||_rms <= 1 (the rtol of
+  // the weights is the caller's); kept across reinit.
+  void set_error_weights(Weights w);
   void set_jacobian(Jacobian jac);
   // Root functions g_i(t, y); direction -1 reports only decreasing crossings, +1 increasing, 0 both.
+  // May be called again (after a reinit, say) with other functions; count 0 ends root finding.
   void set_roots(int count, Roots g, std::span<const int> directions);
   void set_max_steps(long steps);
   void set_stop_time(double t_stop);
@@ -46,6 +58,8 @@ class Cvode {
   std::vector<int> root_info() const;  // after Status::root: +1/-1 per fired root, 0 otherwise
   void reinit(double t0, std::span<const double> y0);  // after a jump in the state
 
+  int size() const;
+  Method method() const;
   double t() const;
   std::span<const double> y() const;
   void dky(double t, int k, std::span<double> out) const;  // k-th derivative of the interpolant at t

@@ -27,6 +27,7 @@ class Spline {
 
   double operator()(double x) const;
   double derivative(double x) const;
+  double second_derivative(double x) const;
   double xmin() const;
   double xmax() const;
 

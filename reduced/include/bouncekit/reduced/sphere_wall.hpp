@@ -33,6 +33,7 @@
 // the contact height cannot clear its own roughness: it rests at h_min, eps = 0.
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -136,6 +137,26 @@ double sphere_wall_acceleration(const SphereWallParams& p, double h, double U, d
 HistoryKernel history_kernel_for(const SphereWallParams& p);
 
 SphereWallResult simulate(const SphereWallParams& p);
+
+// simulate() for many runs in a row (a sweep's worker thread): the CVODE
+// memory of one run is re-initialised for the next (CVodeReInit) where the
+// state size and method match, not created again. The results are those of
+// simulate(), bit for bit (unit.sweep). One thread at a time.
+class SphereWallSolver {
+ public:
+  SphereWallSolver();
+  ~SphereWallSolver();
+  SphereWallSolver(SphereWallSolver&&) noexcept;
+  SphereWallSolver& operator=(SphereWallSolver&&) noexcept;
+  SphereWallSolver(const SphereWallSolver&) = delete;
+  SphereWallSolver& operator=(const SphereWallSolver&) = delete;
+
+  SphereWallResult simulate(const SphereWallParams& p);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // The case of basset_release_closed_form (history.hpp): a sphere released
 // from rest in unbounded fluid (lambda = 1, C_M = 1/2, the wall never reached),
