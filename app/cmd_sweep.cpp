@@ -123,10 +123,36 @@ Runner add_sweep(CLI::App& app, const std::string& command_line) {
   };
 }
 
+namespace {
+// The speed is worth nothing without the accuracy: eps of every hundredth
+// run against the same run at rtol 1e-13 (the integration error; issue 28's
+// limit 1e-7; the independent rk8pd implementation of tests/regression
+// agrees with the default to 2e-9, the lambda table's own error).
+int bench_accuracy(const std::vector<SweepRow>& rows, const SphereWallParams& base) {
+  constexpr double kLimit = 1e-7;
+  double worst = 0.0;
+  std::size_t checked = 0;
+  SphereWallSolver solver;
+  for (std::size_t k = 0; k < rows.size(); k += std::max<std::size_t>(1, rows.size() / 100)) {
+    SphereWallParams p = base;
+    p.St_t = rows[k].St_t;
+    p.h_min = rows[k].h_min;
+    p.rtol = 1e-13;
+    worst = std::max(worst, std::abs(solver.simulate(p).bounces.front().eps - rows[k].bounce.eps));
+    ++checked;
+  }
+  const bool ok = worst <= kLimit;
+  std::printf("bench accuracy: max |eps - eps(rtol 1e-13)| over %zu of the runs: %.2g (limit %.0e): %s\n", checked,
+              worst, kLimit, ok ? "PASS" : "FAIL");
+  return ok ? 0 : 1;
+}
+}  // namespace
+
 Runner add_bench(CLI::App& app) {
   auto jobs = std::make_shared<int>(int(std::max(1u, std::thread::hardware_concurrency())));
   auto n = std::make_shared<int>(100);
-  auto* cmd = app.add_subcommand("bench", "benchmark: runs per second of a 10^4-run reduced-model sweep");
+  auto* cmd = app.add_subcommand(
+      "bench", "benchmark: runs per second of a 10^4-run reduced-model sweep, and its eps against rtol 1e-13 (exit 1 above 1e-7)");
   cmd->add_option("--jobs", *jobs, "worker threads")->check(integer_in(1, 256))->capture_default_str();
   cmd->add_option("--n", *n, "grid is n x n runs (St_t 10..1000 x h_min 1e-5..1e-2)")
       ->check(integer_in(2, 1000))->capture_default_str();
@@ -175,6 +201,7 @@ Runner add_bench(CLI::App& app) {
                 "(Brenner table built in %.3f s)\n",
                 rows.size(), *jobs, secs, double(rows.size()) / secs, double(steps) / double(rows.size()),
                 1e6 * secs * *jobs / double(steps), std::chrono::duration<double>(t0 - t_table).count());
+    return bench_accuracy(rows, base);
     return 0;
   };
 }
