@@ -34,6 +34,15 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The Python module links the libraries below into a shared object: position-
+# independent code, without semantic interposition so that -fPIC costs the
+# executable's inlining nothing.
+option(BOUNCEKIT_PYTHON "Build the Python module (python/) when python3-dev and pybind11-dev are found" ON)
+if(BOUNCEKIT_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options($<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(reduced)
 add_subdirectory(cfd)
@@ -42,7 +51,11 @@ if(BOUNCEKIT_FUZZ_BUILD)
   return()
 endif()
 add_subdirectory(verify)
+add_subdirectory(campaign)
 add_subdirectory(app)
+if(BOUNCEKIT_PYTHON)
+  add_subdirectory(python)
+endif()
 # Optional benchmarks (bench/README.md): need MPI and hypre, skipped otherwise.
 option(BOUNCEKIT_BENCH "Build the optional benchmarks in bench/ when their dependencies are found" ON)
 if(BOUNCEKIT_BENCH)

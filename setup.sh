@@ -20,6 +20,14 @@ packages=(
   libclang-rt-14-dev   # fuzz/: libFuzzer and the sanitizer runtimes for clang
   libhypre-dev         # optional: bench/bench_pressure only (hypre 2.26; pulled in by libsundials-dev anyway)
   libopenmpi-dev       # optional: bench/bench_pressure only (MPI for hypre; likewise)
+  slurm-wlm            # the ctest label slurm: campaigns on a real single-node Slurm (tests/campaign)
+  munge                # Slurm's authentication, started by that test in a temporary folder
+  python3-dev          # the Python module bouncekit (python/; pybind11)
+  pybind11-dev         # pybind11 2.10
+  python3-numpy        # the module's arrays
+  python3-pytest       # its tests (ctest -L python)
+  python3-setuptools   # pip install --no-build-isolation . (python/README: no network needed)
+  python3-pip
 )
 
 missing=()

@@ -15,6 +15,7 @@
 #include "bouncekit/error.hpp"
 #include "bouncekit/gnuplot.hpp"
 #include "bouncekit/reduced/ehd.hpp"
+#include "bouncekit/reduced/output.hpp"
 #include "bouncekit/reduced/sweep.hpp"
 #include "commands.hpp"
 #include "options.hpp"
@@ -35,27 +36,6 @@ struct EhdOptions {
   bool json = false, critical = false;
   int jobs = 1;
 };
-
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json to_json(const EhdParams& p, const EhdResult& r) {
-  return {{"model", "EHD collision, Davis, Serayssol & Hinch (1986), elastic sphere on a rigid wall"},
-          {"parameters",
-           {{"St", p.St}, {"epsilon", p.epsilon}, {"n", p.grid.n}, {"rho_max", p.grid.rho_max},
-            {"rho_a", p.grid.resolved_rho_a(p.epsilon)}, {"rtol", p.rtol}}},
-          {"e_definition", "rebound velocity when back at the initial separation x0 / approach velocity at x0"},
-          {"returned", r.returned}, {"e", r.e}, {"v_rebound_max", r.v_rebound_max},
-          {"x_min", r.x_min}, {"h_min", num(r.h_min)}, {"p_max", num(r.p_max)},
-          {"h_min_rebound", num(r.h_min_rebound)}, {"p_min", num(r.p_min)}, {"force_max", r.force_max},
-          {"t_turn", r.t_turn}, {"t_return", r.t_return}, {"t_contact", num(r.t_contact)},
-          {"energy",
-           {{"kinetic_in", r.ke_in}, {"kinetic_out", r.ke_out}, {"elastic_max", r.elastic_max},
-            {"elastic_end", r.elastic_end}, {"dissipated", r.dissipated}, {"balance_error", r.energy_error}}},
-          {"units", "lengths x0 (radial (R x0)^1/2), time x0/V, pressure mu V R/x0^2, force 6 pi mu R^2 V/x0, "
-                    "energy m V^2"},
-          {"cvode", {{"steps", r.steps}, {"rhs_evals", r.rhs_evals}, {"jac_evals", r.jac_evals}}},
-          {"seconds", r.seconds}};
-}
 
 void write_plots(const fs::path& dir, const EhdParams& p, const EhdResult& r) {
   ensure_directory(dir);
@@ -190,8 +170,8 @@ Runner add_ehd(CLI::App& app) {
       if (o->json) {
         nlohmann::json j{{"epsilon", p.epsilon}, {"seconds", secs}, {"jobs", o->jobs}, {"points", nlohmann::json::array()}};
         for (const auto& q : pts)
-          j["points"].push_back({{"St", q.St}, {"e", q.r.e}, {"returned", q.r.returned}, {"h_min", num(q.r.h_min)},
-                                 {"p_max", num(q.r.p_max)}, {"t_contact", num(q.r.t_contact)}});
+          j["points"].push_back({{"St", q.St}, {"e", q.r.e}, {"returned", q.r.returned}, {"h_min", number_or_null(q.r.h_min)},
+                                 {"p_max", number_or_null(q.r.p_max)}, {"t_contact", number_or_null(q.r.t_contact)}});
         std::cout << j.dump(2) << "\n";
       } else {
         std::printf("%12s %10s %12s %12s %12s\n", "St", "e", "h_min/x0", "p_max", "t_contact");
@@ -211,7 +191,7 @@ Runner add_ehd(CLI::App& app) {
     if (o->critical) St_c = ehd_critical_stokes(p, 0.5, 1000.0, 5e-3);
     if (!o->plot_dir.empty()) write_plots(o->plot_dir, p, r);
     if (o->json) {
-      auto j = to_json(p, r);
+      auto j = ehd_json(p, r);
       if (o->critical) j["St_critical"] = St_c;
       std::cout << j.dump(2) << "\n";
     } else {

@@ -10,7 +10,6 @@
 #include "bouncekit/reduced/brenner.hpp"
 #include "bouncekit/reduced/inverse.hpp"
 #include "bouncekit/reduced/output.hpp"
-#include "bouncekit/version.hpp"
 #include "commands.hpp"
 #include "options.hpp"
 
@@ -47,24 +46,11 @@ Runner add_infer_roughness(CLI::App& app) {
     p.h0 = o->h0;
     p.h_min = 1e-3;  // replaced by the search
     p.added_mass.model = parse_added_mass(o->added_mass);
-    if (o->St) {
-      p.St_t = *o->St;
-    } else {
-      // In the nondimensional mode the sphere starts at its local terminal
-      // velocity, so V_inf = 1/lambda(h0) and St = St_t / lambda(h0).
-      if (!(std::isfinite(*o->St_impact) && *o->St_impact > 0))
-        throw InputError("--St-impact must be a finite number > 0");
-      p.St_t = *o->St_impact * brenner(p.h0).lambda;
-    }
+    p.St_t = o->St ? *o->St : terminal_stokes(*o->St_impact, p.h0);
     p.validate();
     const RoughnessEstimate r = infer_roughness(p, o->eps);
     if (o->json) {
-      nlohmann::json j{{"code_version", version_string()}, {"parameters", to_json(p)},
-                       {"eps_target", o->eps}, {"h_min", r.h_min}, {"eps", r.eps}, {"St_t", p.St_t},
-                       {"St", r.St}, {"St_star", r.St_star}, {"model_runs", r.model_runs},
-                       {"search_range", {r.h_lo, r.h_hi}},
-                       {"eps_range", {r.eps_smoothest, r.eps_roughest}},
-                       {"note", "h_min in units of the sphere radius a; reduced Re<<1 model without history force"}};
+      const nlohmann::json j = roughness_json(p, o->eps, r);
       std::cout << j.dump(2) << "\n";
     } else {
       std::printf("h_min/a = %.6g   (model eps = %.8f for target %.8f; St_t = %.6g, St = %.6g, St* = %.6g; %d model runs)\n",

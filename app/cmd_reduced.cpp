@@ -36,11 +36,6 @@ struct ReducedOptions {
   int jobs = 1;
 };
 
-nlohmann::json to_json(const Band& b) {
-  return {{"median", b.median}, {"lo_2.5", b.lo}, {"hi_97.5", b.hi}, {"mean", b.mean}, {"sd", b.sd},
-          {"samples", b.samples}};
-}
-
 // h(t) and U(t) in two panels, from the trajectory CSV beside the PNG.
 void plot_trajectory(const fs::path& png, const fs::path& csv, const std::string& tunit, const std::string& hunit,
                      const std::string& Uunit) {
@@ -170,9 +165,7 @@ Runner add_reduced(CLI::App& app) {
 
     if (o->json) {
       nlohmann::json j = dc ? result_json(*dc, p, r) : result_json(p, r);
-      if (band)
-        j["uncertainty"] = {{"spec", o->uncertainty}, {"seed", o->seed}, {"eps", to_json(band->eps)},
-                            {"eps_over_edc", to_json(band->eps_over_edc)}};
+      if (band) j["uncertainty"] = uncertainty_json(o->uncertainty, o->seed, *band);
       std::cout << j.dump(2) << "\n";
     } else {
       print_table(r, bool(dc), Vt, T, u.velocity);
@@ -201,9 +194,7 @@ Runner add_brenner(CLI::App& app) {
   return [gap, json] {
     const BrennerValue v = brenner(*gap);
     if (*json) {
-      nlohmann::json j{{"gap", *gap}, {"lambda", v.lambda}, {"asymptote", v.asymptote}, {"terms", v.terms},
-                       {"far_field", brenner_far_field(*gap)}};
-      std::cout << j.dump(2) << "\n";
+      std::cout << brenner_json(*gap).dump(2) << "\n";
     } else {
       std::printf("gap/a       = %.10g\nlambda      = %.15g  (%s)\nasymptote   = %.15g  (a/h - ln(h/a)/5 + 0.97128)\n"
                   "far field   = %.15g  (1 + 9/8 a/(a+h))\n",

@@ -24,7 +24,7 @@ using namespace bouncekit::reduced;
 
 namespace {
 struct SweepOptions {
-  std::string St = "10:1000:20log", hmin = "1e-5:1e-2:7log", csv, plot_dir, added_mass = "fit", uncertainty;
+  std::string St = "10:1000:20log", hmin = "1e-5:1e-2:7log", csv, plot_dir, added_mass = "fit", uncertainty, shard;
   int samples = 200;
   long long max_runs = 1'000'000;
   double rho_ratio = NAN, edc = NAN, h0 = 20.0, rtol = 1e-10;
@@ -94,20 +94,21 @@ Runner add_sweep(CLI::App& app, const std::string& command_line) {
                   "spreads are relative, applied around each grid value)");
   cmd->add_option("--samples", o->samples, "Monte-Carlo samples per grid point")
       ->check(integer_in(10, 100000))->capture_default_str();
+  cmd->add_option("--shard", o->shard,
+                  "K/N: only the K-th of N contiguous parts of the St-major grid (0 <= K < N), for jobs on "
+                  "several machines; the parts' CSV rows, concatenated in K order, are the whole sweep's");
   return [o, command_line] {
     check_output_file(o->csv, "--csv");  // before the runs, not after them
     if (!o->plot_dir.empty()) check_output_dir(o->plot_dir, "--plot-dir");
     const auto St = parse_range(o->St, "--St");
     const auto hmin = parse_range(o->hmin, "--hmin");
-    if (const double runs = double(St.size()) * double(hmin.size()); runs > double(o->max_runs))
-      throw InputError("sweep: --St x --hmin = " + std::to_string(St.size()) + " x " + std::to_string(hmin.size()) +
-                       " = " + fmt_g(runs, 3) + " runs (a " + std::to_string(sizeof(SweepRow)) + "-byte row each, " +
-                       fmt_g(runs * double(sizeof(SweepRow)) * 1e-9, 3) + " GB), above the limit of " +
-                       std::to_string(o->max_runs) + "; set --max-runs to raise it");
+    const Shard shard = o->shard.empty() ? Shard{} : parse_shard(o->shard, "--shard");
+    check_sweep_size(St.size(), hmin.size(), shard, o->max_runs);
+    const auto [first, last] = shard_range(St.size() * hmin.size(), shard);
     const SphereWallParams base = base_params(*o);
-    Progress progress("sweep", St.size() * hmin.size());
+    Progress progress("sweep", last - first);
     const auto t0 = std::chrono::steady_clock::now();
-    auto rows = run_sweep(St, hmin, base, o->jobs, [&](std::size_t d) { progress.update(d); });
+    auto rows = run_sweep(St, hmin, base, o->jobs, [&](std::size_t d) { progress.update(d); }, shard);
     progress.finish();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!o->uncertainty.empty()) add_bands(rows, base, o->uncertainty, o->samples, o->jobs);
@@ -115,6 +116,9 @@ Runner add_sweep(CLI::App& app, const std::string& command_line) {
     if (base.history.enabled) std::fprintf(stderr, "sweep: note: %s\n", kHistoryWallNote);
     std::fprintf(stderr, "sweep: %zu runs in %.2f s (%.0f runs/s, %d threads) -> %s\n", rows.size(), secs,
                  double(rows.size()) / secs, o->jobs, o->csv.c_str());
+    if (shard.count > 1)
+      std::fprintf(stderr, "sweep: shard %zu/%zu: rows %zu to %zu of %zu\n", shard.index, shard.count, first, last,
+                   St.size() * hmin.size());
     if (!o->plot_dir.empty()) {
       for (const auto& fig : verify::sweep_figures(rows, base, o->plot_dir))
         std::fprintf(stderr, "sweep: %s %s\n", fig.png.c_str(), fig.made ? "" : ("(" + fig.message + ")").c_str());

@@ -22,7 +22,8 @@ int run(int argc, char** argv) {
       {"reduced", add_reduced(app)}, {"brenner", add_brenner(app)},
       {"sweep", add_sweep(app, command_line)}, {"verify", add_verify(app)},
       {"report", add_report(app)}, {"bench", add_bench(app)}, {"cfd", add_cfd(app)}, {"bench-cfd", add_bench_cfd(app)},
-      {"infer-roughness", add_infer_roughness(app)}, {"ehd", add_ehd(app)}, {"assess", add_assess(app)}};
+      {"infer-roughness", add_infer_roughness(app)}, {"ehd", add_ehd(app)}, {"assess", add_assess(app)},
+      {"campaign", add_campaign(app)}};
 
   try {
     app.parse(argc, argv);

@@ -20,6 +20,7 @@ Runner add_bench_cfd(CLI::App& app);
 Runner add_infer_roughness(CLI::App& app);
 Runner add_ehd(CLI::App& app);
 Runner add_assess(CLI::App& app);
+Runner add_campaign(CLI::App& app);
 
 // Runs the whole command line; maps errors onto exit statuses:
 // 0 ok, 1 a check failed / not available, 2 bad input, 3 numerical failure, 4 I/O failure.

@@ -14,6 +14,7 @@ add_library(bouncekit_reduced
   src/dimensional.cpp
   src/sweep.cpp
   src/output.cpp
+  src/records.cpp
   src/inverse.cpp
   src/local_fit.cpp
   src/bounce_measures.cpp

@@ -149,3 +149,22 @@ set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 900)
 # The longest tests first (ctest -j2 has no timings in a fresh clone): there
 # the report started last and the suite took 737 s, the report alone 505 s.
 set_tests_properties(validation.report PROPERTIES COST 1000)
+
+# --- campaigns (campaign/): the executable on tests/campaign's files; on a real Slurm with label slurm.
+bouncekit_test(regression.campaign SOURCE regression/test_campaign.cpp LABELS "regression;cli"
+               LIBS bouncekit_reduced bouncekit_core nlohmann_json::nlohmann_json TIMEOUT 120)
+target_compile_definitions(${BOUNCEKIT_LAST_TEST_TARGET} PRIVATE BOUNCEKIT_EXE="$<TARGET_FILE:bouncekit>"
+                           BOUNCEKIT_CAMPAIGN_FILES="${CMAKE_CURRENT_SOURCE_DIR}/campaign")
+add_dependencies(${BOUNCEKIT_LAST_TEST_TARGET} bouncekit)
+# Skipped (exit 77, with the reason) where Slurm cannot start: not root, or the daemons fail.
+add_test(NAME slurm.campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign_on_slurm.sh
+         $<TARGET_FILE:bouncekit> ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
+set_tests_properties(slurm.campaign PROPERTIES LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# --- the Python module (python/): pytest against the CLI's JSON and CSV, to the last bit.
+if(BOUNCEKIT_PYTHON_TESTS)
+  add_test(NAME python.module
+           COMMAND ${BOUNCEKIT_PYTHON_EXE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python.module PROPERTIES LABELS "python;cli" TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BOUNCEKIT_EXE=$<TARGET_FILE:bouncekit>;BOUNCEKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -10,6 +10,7 @@
 #include "bouncekit/cfd/film_calibration.hpp"
 #include "bouncekit/error.hpp"
 #include "bouncekit/format.hpp"
+#include "bouncekit/hash.hpp"
 #include "bouncekit/toml_input.hpp"
 
 namespace bouncekit::cfd {
@@ -21,17 +22,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 std::string exact(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-
-std::string fnv1a_hex(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
   return b;
 }
 

@@ -26,6 +26,7 @@
 #include "bouncekit/cfd/simple.hpp"
 #include "bouncekit/error.hpp"
 #include "bouncekit/format.hpp"
+#include "bouncekit/hash.hpp"
 #include "bouncekit/version.hpp"
 
 namespace bouncekit::cfd {
@@ -36,12 +37,6 @@ namespace {
 
 constexpr double kReynolds = 1e-3;  // rho U d / mu of the approach
 constexpr double kVersion = 2;      // of the procedure: a change makes every cached table stale
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
 
 // The wall the sphere approaches: the nearest axial one at its initial position.
 double approach_side(const CfdCase& c, std::size_t k) {
@@ -88,10 +83,7 @@ std::string film_table_key(const CfdCase& c, std::size_t k) {
   o << "; radius " << p.radius << "; r " << p.c2 << "; side " << approach_side(c, k) << "; dlm " << r.relaxation << ' '
     << r.tol << ' ' << r.min_fraction << ' ' << int(r.rim) << ' ' << r.rim_resistance << ' ' << int(r.inertia)
     << "; drain " << col.drain_wall_layer << "; h_min " << col.h_min;
-  const std::string text = o.str();
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
-  return std::string(hex);
+  return fnv1a_hex(o.str());
 }
 
 FilmTable measure_film_table(const CfdCase& c, std::size_t k, const std::string& key) {

@@ -6,20 +6,12 @@
 
 #include "bouncekit/atomic_file.hpp"
 #include "bouncekit/error.hpp"
+#include "bouncekit/hash.hpp"
 
 namespace bouncekit {
 namespace {
 
 constexpr char kMagic[8] = {'B', 'K', 'C', 'H', 'K', '0', '0', '1'};
-
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 template <class T>
 void put(std::string& out, const T& v) {

@@ -73,22 +73,16 @@ double brenner_series(double gap, std::int64_t* terms_out) {
     const double k = double(2 * n + 1);
     const double ka = k * alpha;
     double bracket;
-    if (ka < 2.0) {
+    if (ka < 40.0) {
+      // (A faster form from one exponential changed lambda in its last bits, and
+      // with it the end state of the round-off-sensitive exp-tencate-e3: kept as it was.)
       const double em = -std::expm1(-ka);  // 1 - e^{-k alpha}
       const double num = 2.0 * em + k * sh2 + k * k * sh_sq;
       const double P = 2.0 * sinh_minus_x(0.5 * ka) - k * f_alpha;
       const double Q = 2.0 * std::sinh(0.5 * ka) + k * sh;
       bracket = num / (P * Q);
-    } else if (ka < 40.0) {
-      // The same from one exponential: 1 - e^{-k alpha} and sinh(k alpha/2) - k alpha/2
-      // lose at most 3 bits here (k alpha/2 >= 1), as sinh_minus_x does.
-      const double eh = std::exp(-0.5 * ka), shh = 0.5 * (1.0 / eh - eh);  // sinh(k alpha/2)
-      const double num = 2.0 * (1.0 - eh * eh) + k * sh2 + k * k * sh_sq;
-      const double P = 2.0 * (shh - 0.5 * ka) - k * f_alpha;
-      const double Q = 2.0 * shh + k * sh;
-      bracket = num / (P * Q);
     } else {
-      const double eh = std::exp(-0.5 * ka), e = eh * eh;
+      const double e = std::exp(-ka), eh = std::exp(-0.5 * ka);
       const double num = 2.0 * (1.0 - e) * e + (k * sh2 + k * k * sh_sq) * e;
       const double P = (1.0 - e) - k * sh * eh;
       const double Q = (1.0 - e) + k * sh * eh;

@@ -16,6 +16,7 @@
 
 #include "bouncekit/error.hpp"
 #include "bouncekit/number.hpp"
+#include "bouncekit/reduced/brenner.hpp"
 #include "bouncekit/reduced/gsl.hpp"
 
 namespace bouncekit::reduced {
@@ -33,6 +34,11 @@ double eps_at(SphereWallParams p, double h_min) {
   return simulate(p).bounces.front().eps;
 }
 }  // namespace
+
+double terminal_stokes(double St_impact, double h0) {
+  if (!(std::isfinite(St_impact) && St_impact > 0)) throw InputError("--St-impact must be a finite number > 0");
+  return St_impact * brenner(h0).lambda;
+}
 
 RoughnessEstimate infer_roughness(const SphereWallParams& base, double eps, double eps_tol) {
   if (!std::isfinite(eps) || eps <= 0.0)

@@ -1,22 +1,16 @@
 #include "bouncekit/reduced/output.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "bouncekit/atomic_file.hpp"
+#include "bouncekit/format.hpp"
 #include "bouncekit/version.hpp"
 
 namespace bouncekit::reduced {
 using nlohmann::json;
 
-namespace {
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-std::string g17(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-}  // namespace
 
 json to_json(const SphereWallParams& p) {
   return {{"St_t", p.St_t},
@@ -120,7 +114,7 @@ void write_trajectory_csv(const std::filesystem::path& file, const SphereWallRes
   o << header;
   o << "t,h,U,dUdt\n";
   for (const auto& p : r.trajectory)
-    o << g17(p.t * st) << ',' << g17(p.h * sh) << ',' << g17(p.U * sU) << ',' << g17(p.dUdt * sU / st) << '\n';
+    o << exact_g(p.t * st) << ',' << exact_g(p.h * sh) << ',' << exact_g(p.U * sU) << ',' << exact_g(p.dUdt * sU / st) << '\n';
   f.commit();
 }
 
@@ -129,6 +123,12 @@ const std::vector<std::string>& sweep_columns() {
                                           "eps",    "eps_over_edc", "St", "St_star", "t_contact", "h_apex",
                                           "rebound", "steps"};
   return c;
+}
+
+std::vector<double> sweep_values(const SweepRow& r, const SphereWallParams& base) {
+  const Bounce& b = r.bounce;
+  return {r.St_t, r.h_min, base.rho_ratio, base.e_dc, b.V_inf,     b.V_impact, b.eps,
+          b.eps_over_edc, b.St, b.St_star, b.t_contact, b.h_apex, b.rebound ? 1.0 : 0.0, double(r.steps)};
 }
 
 void write_sweep_csv(const std::filesystem::path& file, const std::vector<SweepRow>& rows,
@@ -146,12 +146,9 @@ void write_sweep_csv(const std::filesystem::path& file, const std::vector<SweepR
   if (bands) o << ",band_lo,band_median,band_hi";
   o << '\n';
   for (const auto& r : rows) {
-    const Bounce& b = r.bounce;
-    o << g17(r.St_t) << ',' << g17(r.h_min) << ',' << g17(base.rho_ratio) << ',' << g17(base.e_dc) << ','
-      << g17(b.V_inf) << ',' << g17(b.V_impact) << ',' << g17(b.eps) << ',' << g17(b.eps_over_edc) << ','
-      << g17(b.St) << ',' << g17(b.St_star) << ',' << g17(b.t_contact) << ','
-      << (std::isfinite(b.h_apex) ? g17(b.h_apex) : "nan") << ',' << (b.rebound ? 1 : 0) << ',' << r.steps;
-    if (bands) o << ',' << g17(r.band_lo) << ',' << g17(r.band_median) << ',' << g17(r.band_hi);
+    const std::vector<double> v = sweep_values(r, base);
+    for (std::size_t i = 0; i < v.size(); ++i) o << (i ? "," : "") << exact_g(v[i]);
+    if (bands) o << ',' << exact_g(r.band_lo) << ',' << exact_g(r.band_median) << ',' << exact_g(r.band_hi);
     o << '\n';
   }
   f.commit();

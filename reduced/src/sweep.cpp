@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "bouncekit/error.hpp"
+#include "bouncekit/format.hpp"
 #include "bouncekit/number.hpp"
 #include "bouncekit/reduced/brenner.hpp"
 
@@ -55,20 +56,53 @@ std::vector<double> parse_range(const std::string& spec, const std::string& flag
   return out;
 }
 
-std::vector<SweepRow> run_sweep(const std::vector<double>& St_t, const std::vector<double>& h_min,
-                                const SphereWallParams& base, int jobs,
-                                const std::function<void(std::size_t)>& on_progress) {
-  const std::size_t total = St_t.size() * h_min.size();
-  std::vector<SweepRow> rows(total);
-  for (std::size_t i = 0; i < St_t.size(); ++i)
-    for (std::size_t j = 0; j < h_min.size(); ++j) {
-      SphereWallParams p = base;
-      p.St_t = St_t[i];
-      p.h_min = h_min[j];
-      p.validate();  // every point before any thread starts: bad input fails fast
-      rows[i * h_min.size() + j].St_t = St_t[i];
-      rows[i * h_min.size() + j].h_min = h_min[j];
+Shard parse_shard(const std::string& spec, const std::string& flag) {
+  const auto slash = spec.find('/');
+  auto integer = [&](const std::string& s) {
+    std::size_t used = 0;
+    long long v = -1;
+    try {
+      v = std::stoll(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
     }
+    if (used == 0 || used != s.size()) throw InputError(flag + " '" + spec + "': expected K/N with integers 0 <= K < N");
+    return v;
+  };
+  if (slash == std::string::npos) throw InputError(flag + " '" + spec + "': expected K/N with integers 0 <= K < N");
+  const long long k = integer(spec.substr(0, slash)), n = integer(spec.substr(slash + 1));
+  if (n < 1 || n > 100'000'000 || k < 0 || k >= n)
+    throw InputError(flag + " '" + spec + "': need 1 <= N <= 100000000 and 0 <= K < N (K counts from 0)");
+  return {std::size_t(k), std::size_t(n)};
+}
+
+std::pair<std::size_t, std::size_t> shard_range(std::size_t total, Shard shard) {
+  // floor(total i / count) without overflow: (q count + r) i / count with r, i <= count <= 1e8.
+  const std::size_t q = total / shard.count, r = total % shard.count;
+  auto edge = [&](std::size_t i) { return q * i + r * i / shard.count; };
+  return {edge(shard.index), edge(shard.index + 1)};
+}
+
+void check_sweep_size(std::size_t n_St, std::size_t n_hmin, Shard shard, long long max_runs) {
+  const auto [first, last] = shard_range(n_St * n_hmin, shard);
+  const double runs = double(last - first);
+  if (runs <= double(max_runs)) return;
+  const std::string part = shard.count > 1 ? ", shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + ": " : " = ";
+  throw InputError("sweep: --St x --hmin = " + std::to_string(n_St) + " x " + std::to_string(n_hmin) + part +
+                   fmt_g(runs, 3) + " runs (a " + std::to_string(sizeof(SweepRow)) + "-byte row each, " +
+                   fmt_g(runs * double(sizeof(SweepRow)) * 1e-9, 3) + " GB), above the limit of " +
+                   std::to_string(max_runs) + "; set --max-runs to raise it, or split it with --shard K/N");
+}
+
+std::vector<SweepRow> run_points(const std::vector<SphereWallParams>& points, int jobs,
+                                 const std::function<void(std::size_t)>& on_progress) {
+  const std::size_t total = points.size();
+  std::vector<SweepRow> rows(total);
+  for (std::size_t k = 0; k < total; ++k) {
+    points[k].validate();  // every point before any thread starts: bad input fails fast
+    rows[k].St_t = points[k].St_t;
+    rows[k].h_min = points[k].h_min;
+  }
   (void)BrennerTable::instance();  // build the shared table once, before the threads
 
   std::atomic<std::size_t> next{0}, done{0};
@@ -79,9 +113,7 @@ std::vector<SweepRow> run_sweep(const std::vector<double>& St_t, const std::vect
     SphereWallSolver solver;  // one CVODE memory per thread, re-initialised run after run
     for (std::size_t k; (k = next.fetch_add(1)) < total;) {
       try {
-        SphereWallParams p = base;
-        p.St_t = rows[k].St_t;
-        p.h_min = rows[k].h_min;
+        SphereWallParams p = points[k];
         p.record_trajectory = false;
         const SphereWallResult r = solver.simulate(p);
         rows[k].bounce = r.bounces.front();
@@ -96,7 +128,7 @@ std::vector<SweepRow> run_sweep(const std::vector<double>& St_t, const std::vect
       ++done;
     }
   };
-  const int n_threads = std::max(1, std::min<int>(jobs, int(total)));
+  const int n_threads = std::max(1, std::min<int>(jobs, int(std::max<std::size_t>(total, 1))));
   std::vector<std::jthread> pool;
   for (int t = 1; t < n_threads; ++t) pool.emplace_back(worker);
   if (on_progress) {
@@ -115,6 +147,21 @@ std::vector<SweepRow> run_sweep(const std::vector<double>& St_t, const std::vect
   if (failure) std::rethrow_exception(failure);
   if (on_progress) on_progress(total);
   return rows;
+}
+
+std::vector<SweepRow> run_sweep(const std::vector<double>& St_t, const std::vector<double>& h_min,
+                                const SphereWallParams& base, int jobs,
+                                const std::function<void(std::size_t)>& on_progress, Shard shard) {
+  const auto [begin, end] = shard_range(St_t.size() * h_min.size(), shard);
+  std::vector<SphereWallParams> points;
+  points.reserve(end - begin);
+  for (std::size_t k = begin; k < end; ++k) {
+    SphereWallParams p = base;
+    p.St_t = St_t[k / h_min.size()];
+    p.h_min = h_min[k % h_min.size()];
+    points.push_back(p);
+  }
+  return run_points(points, jobs, on_progress);
 }
 
 }  // namespace bouncekit::reduced

@@ -30,6 +30,11 @@ inline constexpr double kMaxRoughness = 0.1;
 // reaches, or eps inside the no-rebound gap at low St).
 RoughnessEstimate infer_roughness(const SphereWallParams& base, double eps, double eps_tol = 1e-7);
 
+// St_t of a nondimensional run whose impact Stokes number is St_impact: the
+// sphere starts at its local terminal velocity, so V_inf = 1/lambda(h0) and
+// St = St_t / lambda(h0). InputError unless St_impact is finite and > 0.
+double terminal_stokes(double St_impact, double h0);
+
 // An uncertain input: "name=spec" with spec one of
 //   X±s  or X+-s      normal, standard deviation s (X±s% : s percent of X)
 //   X*[a,b]           log-uniform between a X and b X
