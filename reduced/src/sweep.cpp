@@ -110,7 +110,9 @@ std::vector<SweepRow> run_points(const std::vector<SphereWallParams>& points, in
   std::atomic<bool> failed{false};
   std::mutex failure_mutex;
   auto worker = [&] {
-    SphereWallSolver solver;  // one CVODE memory per thread, re-initialised run after run
+    // One CVODE memory per thread, re-initialised run after run, and kept for the
+    // calling thread's next call (a campaign's tasks of a few runs each).
+    thread_local SphereWallSolver solver;
     for (std::size_t k; (k = next.fetch_add(1)) < total;) {
       try {
         SphereWallParams p = points[k];
