@@ -200,7 +200,7 @@ void measure_camera(const Context& c, const BranchFit& A, const BranchFit& R, Bo
   }
   m.U_minus_dt = speed(velocity_over(A, tc.value - dt, tc.lo - dt, tc.hi - dt));
   m.U_plus_dt = velocity_over(R, tc.value + dt, tc.lo + dt, tc.hi + dt);
-  m.e_dt = ratio(m.U_plus_dt, m.U_minus_dt);
+  m.e_dt = ratio_bounds(m.U_plus_dt, m.U_minus_dt);
 }
 
 // e_out and the apex on the rebound branch.

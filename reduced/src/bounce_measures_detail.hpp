@@ -22,23 +22,17 @@ inline Estimate hull(Estimate a, const Estimate& b) {
   return a;
 }
 inline Estimate clamped(double value, double lo, double hi) { return {std::clamp(value, lo, hi), lo, hi}; }
-// a/b for b > 0 when either is a bracket (a bound, not a scatter): every
-// quotient of the two intervals.
+// a/b for b > 0: every quotient of the two intervals (interval arithmetic).
+// Not a quadrature of the relative half-widths: each interval holds a
+// truncation term (and, for e_dt, the t_c bracket shared by both ends), which
+// are systematic and correlated, not independent scatter; on a solver's
+// noise-free output a quadrature under-covered e_dt by 7% of its half-width.
 inline Estimate ratio_bounds(const Estimate& a, const Estimate& b) {
   if (!(b.lo > 0)) return {a.value / b.value, -INFINITY, INFINITY};
   const double q[] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
   return {a.value / b.value, *std::min_element(q, q + 4), *std::max_element(q, q + 4)};
 }
 
-// a/b for b > 0, both scatter intervals from different samples (independent):
-// the relative deviations below and above combine in quadrature.
-inline Estimate ratio(const Estimate& a, const Estimate& b) {
-  const double q = a.value / b.value;
-  if (!(b.lo > 0)) return {q, -INFINITY, INFINITY};
-  const double da = (a.value - a.lo) / std::abs(a.value), ua = (a.hi - a.value) / std::abs(a.value);
-  const double db = (b.value - b.lo) / b.value, ub = (b.hi - b.value) / b.value;
-  return {q, q - std::abs(q) * std::hypot(da, ub), q + std::abs(q) * std::hypot(ua, db)};
-}
 
 
 // Where one bounce's contact sits in the samples.

@@ -203,13 +203,6 @@ void print(const BounceAnalysis& r) {
 // The model's own steps (dense near the contact, as a solver's output):
 // every measure within its interval, and eps, whose bracket closes on the
 // sampled contact (the step that lands on h_min), to 1e-6.
-// A recorded miss (2 checks): since the reduced model takes fewer, longer
-// steps (its ln h variable, 2026-12-22), e_dt from the gap alone misses its
-// interval at bounces 1 and 2: 0.8113370 in [0.8113170, 0.8113571] against
-// the model's 0.8113155, and 0.7666040 in [0.7665765, 0.7666316] against
-// 0.7665748 (out by 1.5e-6 and 1.7e-6, 7% of the half-widths): the interval's
-// truncation term under-covers on these sparser samples. Open for bounce_measures.
-BOOST_AUTO_TEST_CASE_EXPECTED_FAILURES(reduced_model_trajectory_reproduces_the_model_measures, 2)
 BOOST_AUTO_TEST_CASE(reduced_model_trajectory_reproduces_the_model_measures) {
   const ModelRun m = steel_in_oil(3);
   const Samples s = dense(m);

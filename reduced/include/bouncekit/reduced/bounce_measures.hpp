@@ -25,9 +25,8 @@
 // residual variance of local quadratics over the whole record), u_trunc the
 // change to one or two degrees more on the same window where that change
 // exceeds twice what the scatter alone would put into it. Intervals are
-// value ± k u (k = `coverage`, 2 by default); ratios of two such estimates
-// combine their relative half-widths in quadrature, ratios with a bracket
-// take every quotient. Measured coverage at k = 2 (1 kHz camera, 5 um noise,
+// value ± k u (k = `coverage`, 2 by default); a ratio takes every quotient
+// of its two intervals (their truncation terms are not independent). Measured coverage at k = 2 (1 kHz camera, 5 um noise,
 // the reduced model's bounce, 500 seeds): 95-100% per measure.
 //
 // The contact itself is not sampled by a camera and is only bracketed by a
