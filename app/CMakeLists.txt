@@ -7,6 +7,6 @@ target_include_directories(bouncekit PRIVATE .)
 # bouncekit_verify is an object library (its checks register themselves):
 # linked directly, so that every check is in the executable.
 target_link_libraries(bouncekit
-  PRIVATE bouncekit_verify bouncekit_reduced bouncekit_cfd bouncekit_core CLI11::CLI11 bouncekit_warnings)
+  PRIVATE bouncekit_verify bouncekit_campaign bouncekit_reduced bouncekit_cfd bouncekit_core CLI11::CLI11 bouncekit_warnings)
 # bench-cfd --cylinder reads its case files from bench/.
 target_compile_definitions(bouncekit PRIVATE BOUNCEKIT_BENCH_DIR="${CMAKE_SOURCE_DIR}/bench")

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bouncekit/reduced/brenner.hpp"
+#include "bouncekit/reduced/output.hpp"
 #include "commands.hpp"
 #include "options.hpp"
 
@@ -24,9 +25,7 @@ Runner add_brenner(CLI::App& app) {
   return [gap, json] {
     const BrennerValue v = brenner(*gap);
     if (*json) {
-      nlohmann::json j{{"gap", *gap}, {"lambda", v.lambda}, {"asymptote", v.asymptote}, {"terms", v.terms},
-                       {"far_field", brenner_far_field(*gap)}};
-      std::cout << j.dump(2) << "\n";
+      std::cout << brenner_json(*gap).dump(2) << "\n";
     } else {
       std::printf("gap/a       = %.10g\nlambda      = %.15g  (%s)\nasymptote   = %.15g  (a/h - ln(h/a)/5 + 0.97128)\n"
                   "far field   = %.15g  (1 + 9/8 a/(a+h))\n",

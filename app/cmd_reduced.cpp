@@ -36,11 +36,6 @@ struct ReducedOptions {
   int jobs = 1;
 };
 
-nlohmann::json to_json(const Band& b) {
-  return {{"median", b.median}, {"lo_2.5", b.lo}, {"hi_97.5", b.hi}, {"mean", b.mean}, {"sd", b.sd},
-          {"samples", b.samples}};
-}
-
 // h(t) and U(t) in two panels, from the trajectory CSV beside the PNG.
 void plot_trajectory(const fs::path& png, const fs::path& csv, const std::string& tunit, const std::string& hunit,
                      const std::string& Uunit) {
@@ -170,9 +165,7 @@ Runner add_reduced(CLI::App& app) {
 
     if (o->json) {
       nlohmann::json j = dc ? result_json(*dc, p, r) : result_json(p, r);
-      if (band)
-        j["uncertainty"] = {{"spec", o->uncertainty}, {"seed", o->seed}, {"eps", to_json(band->eps)},
-                            {"eps_over_edc", to_json(band->eps_over_edc)}};
+      if (band) j["uncertainty"] = uncertainty_json(o->uncertainty, o->seed, *band);
       std::cout << j.dump(2) << "\n";
     } else {
       print_table(r, bool(dc), Vt, T, u.velocity);
