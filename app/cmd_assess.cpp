@@ -83,6 +83,9 @@ Runner add_assess(CLI::App& app) {
       ->check(CLI::IsMember(reduced::added_mass_names()));
   cmd->add_flag("--added-mass-gradient", o->added_mass_gradient, "the reduced model with the -1/2 m_f C_M' U^2 force");
   cmd->add_flag("--history", o->history, "the reduced model with the isolated-sphere history force");
+  cmd->add_option("--ehd", o->ehd,
+                  "PARTICLE[:WALL], materials of data/materials.csv: e at --film-height beside Davis, Serayssol & "
+                  "Hinch's (1986) elastohydrodynamic collision at the trajectory's St and elasticity (a report)");
   cmd->add_flag("--json", *json, "print the measures and items as one JSON object");
   cmd->add_option("--report", *report, "write index.md, index.html, summary.json and figures to this directory")
       ->check(non_empty_path());

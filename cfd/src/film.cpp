@@ -104,7 +104,7 @@ void ParticleSystem::advance_ehd(double mu) {
     // Engage: x0 = h_f, V0 the approach speed now; eps = 4 theta mu V0 R^{3/2} / x0^{5/2} (Davis et al. 1986).
     const double R = p.spec.radius, theta = film_.particle.compliance() + film_.wall.compliance();
     ehd_V0_ = U;
-    const double eps = 4.0 * theta * mu * U * std::pow(R, 1.5) / std::pow(ehd_hf_, 2.5);
+    const double eps = reduced::ehd_elasticity(theta, mu, U, R, ehd_hf_);
     reduced::EhdGrid grid;
     grid.n = 80;
     // Below 1e-14 the deformation is under 1e-5.6 of x0 everywhere (it scales as eps^{2/5}) and the

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -229,6 +230,12 @@ void EhdParams::validate() const {
   require(snapshots >= 0 && snapshots <= 100, "EHD snapshots must be in [0, 100]");
 }
 
+
+double ehd_stokes(double m, double V0, double mu, double R) { return m * V0 / (6 * std::numbers::pi * mu * R * R); }
+
+double ehd_elasticity(double theta, double mu, double V0, double R, double x0) {
+  return 4.0 * theta * mu * V0 * std::pow(R, 1.5) / std::pow(x0, 2.5);
+}
 
 EhdResult simulate_ehd(const EhdParams& p, std::shared_ptr<const EhdOperator> op_ptr) {
   p.validate();

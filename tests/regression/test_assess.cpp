@@ -13,9 +13,11 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <numbers>
 #include <random>
 
 #include "bouncekit/error.hpp"
+#include "bouncekit/reduced/ehd.hpp"
 #include "bouncekit/reduced/output.hpp"
 #include "bouncekit/verify/assess.hpp"
 #include "test_support.hpp"
@@ -349,4 +351,52 @@ BOOST_AUTO_TEST_CASE(the_cfd_at_re_0_3_against_the_model_and_brenner) {
     want.erase(w);
   }
   BOOST_TEST(want.empty());
+}
+
+// --ehd on the Re 0.3 CFD bounce, steel on glass, x0 = a/2 (above the case's
+// roughness h_min = a/4): one report item per bounce whose e is the rebound
+// speed over the approach speed where the gap passes x0. Read independently
+// here from the velocity column, linear between the samples either side of
+// each crossing: the samples are 0.5-1% of a apart in gap there, so the
+// linear reading and the local fit differ by the curvature over one step,
+// under 1e-3 of e (the run's U changes by < 0.3% a step near x0); 2e-3 allows
+// twice that. DSH's e is then simulate_ehd at St and elasticity recomputed
+// from that approach speed and the materials' E, nu (data/materials.csv):
+// within 1e-2 (the fit's V0 and the linear one differ by < 1e-3, and DSH's e
+// moves by less than its St's relative change).
+BOOST_AUTO_TEST_CASE(ehd_reads_e_at_the_film_height) {
+  AssessOptions o;
+  o.trajectory = kExamples / "bouncekit-cfd-lowre/timeseries.csv";
+  o.case_file = kExamples / "sphere-wall-lowre.toml";
+  o.format = {"t=t,gap=p1_gap,u=p1_u", "", "t=0.0032,gap=0.08,u=25"};
+  o.film_height = 0.04;
+  o.ehd = "steel:glass";
+  const AssessResult r = assess(o);
+  const auto& tr = r.trajectory;
+  std::vector<const Measurement*> got;
+  for (const auto& item : r.check.items)
+    if (item.name.find("Davis, Serayssol & Hinch") != std::string::npos) got.push_back(&item);
+  BOOST_TEST_REQUIRE(got.size() >= 1u);
+  const reduced::BounceMeasures& b = r.analysis.bounces.at(0);
+  auto u_at = [&](std::size_t from, std::size_t to, bool down) -> double {
+    for (std::size_t i = from; i < to; ++i)
+      if ((tr.gap[i] - 0.04) * (tr.gap[i + 1] - 0.04) <= 0 && (tr.gap[i + 1] < tr.gap[i]) == down) {
+        const double w = (0.04 - tr.gap[i]) / (tr.gap[i + 1] - tr.gap[i]);
+        return tr.u[i] + w * (tr.u[i + 1] - tr.u[i]);
+      }
+    return NAN;
+  };
+  const double V0 = -u_at(b.approach_first, b.approach_last, true), U1 = u_at(b.rebound_first, b.rebound_last, false);
+  BOOST_TEST_INFO("e at x0 " << got[0]->measured << ", linear reading " << U1 / V0 << "; " << got[0]->note);
+  BOOST_TEST(std::abs(got[0]->measured - U1 / V0) < 2e-3);
+  BOOST_TEST((got[0]->kind == Kind::report));
+  const double a = 0.08, mu = 10, m = 4.0 / 3.0 * std::numbers::pi * a * a * a * 180;
+  const double theta = (1 - 0.29 * 0.29) / (std::numbers::pi * 10 * 203e9) + (1 - 0.2 * 0.2) / (std::numbers::pi * 10 * 69e9);
+  reduced::EhdParams q;
+  q.St = m * V0 / (6 * std::numbers::pi * mu * a * a);
+  q.epsilon = 4 * theta * mu * V0 * std::pow(a, 1.5) / std::pow(0.04, 2.5);
+  q.record_trace = false;
+  const reduced::EhdResult dsh = reduced::simulate_ehd(q);
+  BOOST_TEST_INFO("St " << q.St << " eps " << q.epsilon << ": DSH e " << dsh.e << ", assess's " << got[0]->expected);
+  BOOST_TEST(std::abs(got[0]->expected - dsh.e) < 1e-2);
 }

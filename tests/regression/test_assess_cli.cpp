@@ -90,4 +90,7 @@ BOOST_AUTO_TEST_CASE(bad_inputs_exit_2_with_a_message) {
   refused({kCsv, "--case", kCase, "--units", "furlongs"}, "--units");
   refused({kCsv, "--case", kCase, "--columns", "t=t,gap=p1_gap", "--scale", "gap=0"}, "--scale: gap=0 is not a finite non-zero number");
   refused({kCsv}, "--case is required");
+  refused({kCsv, "--case", kCase, "--columns", "t=t,gap=p1_gap", "--ehd", "steel"}, "--ehd needs --film-height");
+  refused({kCsv, "--case", kCase, "--columns", "t=t,gap=p1_gap", "--ehd", "steel:unobtainium", "--film-height", "0.01"},
+          "unobtainium");
 }

@@ -23,6 +23,8 @@
 //               measured lambda's half-interval, 3 Re/16, and the isolated
 //               sphere's history force over the Stokes drag, estimated from
 //               the same trajectory (its wall correction is unknown, §5.3).
+//   report      (--ehd) e at the film height beside Davis, Serayssol & Hinch
+//               (1986) at the trajectory's St and elasticity (assess_ehd.cpp).
 //   invariant   with a velocity column: U = d gap/dt, where both are fitted
 //               (a wrong column, sign or unit shows here).
 //   report      every measure of every bounce with its interval.
@@ -33,6 +35,7 @@
 #include "bouncekit/format.hpp"
 #include "bouncekit/reduced/added_mass.hpp"
 #include "bouncekit/reduced/brenner.hpp"
+#include "assess_ehd.hpp"
 #include "bouncekit/verify/assess.hpp"
 
 namespace bouncekit::verify {
@@ -373,9 +376,12 @@ std::string summary(const AssessResult& r) {
 AssessResult assess(const AssessOptions& o) {
   AssessResult r;
   r.options = o;
+  if (o.ehd && !o.film_height)
+    throw InputError("assess: --ehd needs --film-height, the gap x0 where the film model starts (in the case's units)");
   r.c = reduced::load_case(o.case_file);
   if (o.camera_dt) r.c.camera_dt = *o.camera_dt;
   if (o.added_mass) r.c.added_mass = reduced::parse_added_mass(*o.added_mass);
+  if (o.ehd) (void)ehd_theta(*o.ehd, r.c.units);  // an unknown material before the work, not after it
   auto t0 = Clock::now();
   r.trajectory = read_trajectory(o.trajectory, o.format, r.c.units);
   r.seconds_read = since(t0);
@@ -401,6 +407,7 @@ AssessResult assess(const AssessOptions& o) {
   if (!r.analysis.bounces.empty()) brenner_items(r, items);
   consistency_item(r, items);
   for (const Item& i : items) r.check.items.push_back(to_measurement(i));
+  if (o.ehd) ehd_items(r, r.check.items, r.check.notes);
 
   r.check.name = "assess";
   r.check.title = "Restitution of " + o.trajectory.filename().string();

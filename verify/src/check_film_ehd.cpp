@@ -78,8 +78,8 @@ EhdBounce run_cfd_ehd(const fs::path& dir) {
   const double a = p.radius, mu = c.viscosity;
   const double mass = 4.0 / 3.0 * std::numbers::pi * a * a * a * p.density;
   const double theta = film.particle.compliance() + film.wall.compliance();
-  b.St0 = mass * b.V0 / (6 * std::numbers::pi * mu * a * a);
-  b.eps0 = 4 * theta * mu * b.V0 * std::pow(a, 1.5) / std::pow(film.h_f, 2.5);
+  b.St0 = reduced::ehd_stokes(mass, b.V0, mu, a);
+  b.eps0 = reduced::ehd_elasticity(theta, mu, b.V0, a, film.h_f);
   return b;
 }
 }  // namespace

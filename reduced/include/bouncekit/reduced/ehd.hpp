@@ -143,6 +143,14 @@ struct EhdResult {
 // One collision. `op` may be shared between runs with the same grid; null builds one.
 EhdResult simulate_ehd(const EhdParams& p, std::shared_ptr<const EhdOperator> op = nullptr);
 
+// The model's two groups for a sphere of mass m and radius R that meets the
+// film at the gap x0 with speed V0, in a fluid of viscosity mu; theta is the
+// sum of the two solids' compliances (1 - nu^2)/(pi E):
+//   St = m V0/(6 pi mu R^2),   eps = 4 theta mu V0 R^{3/2}/x0^{5/2}.
+// Used by the CFD's ehd film, its check, and assess --ehd.
+double ehd_stokes(double m, double V0, double mu, double R);
+double ehd_elasticity(double theta, double mu, double V0, double R, double x0);
+
 // The grid operator for these parameters (cached by (n, rho_max, rho_a)).
 std::shared_ptr<const EhdOperator> ehd_operator(const EhdParams& p);
 

@@ -61,6 +61,9 @@ struct AssessOptions {
   // The reduced model's options (reduced --case): added mass, its gradient, the history force.
   std::optional<std::string> added_mass;
   bool added_mass_gradient = false, history = false;
+  // "PARTICLE[:WALL]", materials of data/materials.csv: e at film_height beside
+  // Davis, Serayssol & Hinch (1986) (assess_ehd.cpp). Needs film_height.
+  std::optional<std::string> ehd;
 };
 
 struct AssessResult {
