@@ -6,6 +6,7 @@ add_library(bouncekit_cfd
   src/vtk.cpp
   src/volume_fraction.cpp
   src/case_grid.cpp
+  src/case_tables.cpp
 
   src/state.cpp
   src/boundary.cpp
@@ -30,7 +31,10 @@ add_library(bouncekit_cfd
   src/moving_frame.cpp
   src/case.cpp
   src/run.cpp
-  src/run_checkpoint.cpp)
+  src/run_checkpoint.cpp
+  src/run_restart.cpp
+  src/run_step.cpp
+  src/run_outputs.cpp)
 target_include_directories(bouncekit_cfd PUBLIC include)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # the separable p' solver's DCT (pressure_separable.cpp)
