@@ -82,30 +82,8 @@ double stokes_film_impulse(double mu, double a, double h0, double h1) {
   return 6 * std::numbers::pi * mu * a * a * (F(h1 / a) - F(h0 / a));
 }
 
-}  // namespace
-
-CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
-  const fs::path base = ctx.run_root("cfd-bounce-roughness");
-  const std::vector<double> sweep{3.02e-5, 1.2e-4, 4.8e-4, 1.92e-3, 7.7e-3};
-  const double h_re = 7.7e-3;  // the paper's Re comparison
-  // St 58 at 0.302 um once more with the film below kLubCells wall cells added
-  // (sub-grid lubrication, not the paper's method): how much of eps the
-  // unresolved film can account for.
-  const std::vector<ParameterSet> sets{{"St58", 7.8, 0.1, 62.7, 58, sweep, {kHminPaper}, kLubCells, {kHminPaper}},
-                                       {"St301_Re162", 15.635, 0.045665, 162, 301, sweep, {}, 0, {}},
-                                       {"St301_Re35", 72.369, 0.228, 35, 301, {h_re}, {}, 0, {}}};
-  std::vector<SetRuns> series;
-  for (const ParameterSet& p : sets) series.push_back(run_bounce_set(p, ctx.full, base / p.tag));
-  const SetRuns &s58 = series[0], &s162 = series[1], &s35 = series[2];
-
-  CheckResult res;
-  res.run_dir = base.string();
-  res.summary = std::string("Sphere (d = 0.3 cm) released from rest 0.6 cm above a wall (centre), rho_f 0.935, "
-                            "e_dc 0.97, axisymmetric; eps = V(t_c + 1 ms)/V(t_c-) against h_min (paper §5.3, "
-                            "Fig. 13). Grid: ") +
-                bounce_grid_text(ctx.full) +
-                "; each set's approach runs once and every h_min branches from it at a gap of 0.025 cm.";
-  add_contact_items(series, res);
+// Re and St of each set: St 58's are results, the St 301 sets' are inputs.
+void add_re_st_items(const SetRuns& s58, const SetRuns& s162, const SetRuns& s35, CheckResult& res) {
   // St 58 is the paper's steel in oil: its Re and St are results. The St 301
   // sets' rho_p and mu were calibrated to give the paper's Re and St: inputs, reported.
   res.items.push_back({.name = "St58: approach Re = rho_f V d / mu",
@@ -132,6 +110,10 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
                          .expected = s->set.st_paper,
                          .note = "an input: rho_p was calibrated to give the paper's St"});
   }
+}
+
+// eps(1 ms) at each roughness: the paper's point judged, the others reported.
+void add_eps_items(const SetRuns& s58, const SetRuns& s162, CheckResult& res) {
   for (const SetRuns* s : {&s58, &s162})
     for (const BranchRun& b : s->runs) {
       char name[120];
@@ -158,6 +140,11 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
                              .measured = b.eps_1ms,
                              .note = "reduced model " + fmt_g(s->eps_model(b.h_min), 3) + " (Re << 1)"});
     }
+}
+
+// The paper's statements about the trends: rougher, heavier and more viscous.
+void add_trend_items(const SetRuns& s58, const SetRuns& s162, const SetRuns& s35, const std::vector<double>& sweep,
+                     double h_re, CheckResult& res) {
   // The scatter of eps between neighbouring roughness heights where it falls:
   // the noise beside the rises judged below (reported).
   double reversal = 0;
@@ -198,8 +185,15 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
                        .expected = 0,
                        .compare = Compare::below,
                        .source = "§5.3: Re has a smaller effect on eps than St (the paper's statement)"});
-  // The speed a rebound lost in the first ms after the jump: e_dc V- - V(t_c + 1 ms).
-  auto lost = [](const BranchRun& b) { return kBounceEdc * b.v_c - b.eps_1ms * b.v_c; };
+}
+
+// The speed a rebound lost in the first ms after the jump: e_dc V- - V(t_c + 1 ms).
+double speed_lost(const BranchRun& b) { return kBounceEdc * b.v_c - b.eps_1ms * b.v_c; }
+
+// St 58 at 0.302 um with the sub-grid film and with the free jump: how far
+// each goes toward the paper's 0.5 (neither is the method here).
+void add_film_and_jump_items(const SetRuns& s58, CheckResult& res) {
+  const auto lost = speed_lost;
   // Sub-grid lubrication (St 58, 0.302 um). eps is V(t_c + 1 ms) / V(t_c-), so the film's
   // impulse J on the approach cancels from it and only the rebound's stays:
   // eps falls by J / (M_eff V-), M_eff = M + C_m rho_f V (C_m 1/2).
@@ -265,67 +259,101 @@ CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
                          .note = "against " + fmt_g(lost(held), 3) +
                              " with the held jump (the method here)"});
   }
+}
+
+// eps(1 ms) against h_min (cf. the paper's Fig. 13), with the model and Legendre's correlation.
+FigureRef roughness_figure(const CheckContext& ctx, const std::vector<SetRuns>& series, const SetRuns& s58,
+                           const SetRuns& s162) {
+  std::string dat = "# bouncekit verify cfd-bounce-roughness: h_min [um], eps = V(t_c + 1 ms)/V(t_c-); blocks: CFD "
+                    "St 58, CFD St 301 Re 162, CFD St 301 Re 35, model St 58, model St 301, the paper's point, CFD St 58 "
+                    "with the sub-grid film, CFD St 58 with the free jump\n";
+  char buf[120];
+  for (const SetRuns& s : series) {
+    for (const BranchRun& b : s.runs) {
+      std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", b.h_min * 1e4, b.eps_1ms);
+      dat += buf;
+    }
+    dat += "\n\n";
+  }
+  for (const SetRuns* s : {&s58, &s162}) {
+    for (double lh = std::log(2e-5); lh <= std::log(1.2e-2); lh += 0.25) {
+      std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", std::exp(lh) * 1e4, s->eps_model(std::exp(lh)));
+      dat += buf;
+    }
+    dat += "\n\n";
+  }
+  std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", kHminPaper * 1e4, kEpsPaper);
+  dat += buf;
+  dat += "\n\n";
+  for (const auto* rs : {&s58.lub_runs, &s58.free_runs}) {
+    for (const BranchRun& b : *rs) {
+      std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", b.h_min * 1e4, b.eps_1ms);
+      dat += buf;
+    }
+    dat += "\n\n";
+  }
+  Figure f;
+  f.title = "Effective restitution against roughness (cf. paper Fig. 13)";
+  f.xlabel = "h_min [um]";
+  f.ylabel = "eps = V(t_c + 1 ms) / V(t_c-)";
+  f.logx = true;
+  f.key = "bottom right";
+  f.yrange = "[0.3:1]";
+  std::snprintf(buf, sizeof buf, "%.4g", kBounceEdc * std::exp(-kLegendreBeta / s58.st_star));
+  const std::string leg58 = buf;
+  std::snprintf(buf, sizeof buf, "%.4g", kBounceEdc * std::exp(-kLegendreBeta / s162.st_star));
+  f.series = {{"cfd_bounce_roughness.dat", "1:2", "CFD, St 58 (Re 63)", "linespoints lw 2 pt 7", "index 0"},
+              {"cfd_bounce_roughness.dat", "1:2", "CFD, St 301 (Re 162)", "linespoints lw 2 pt 5", "index 1"},
+              {"cfd_bounce_roughness.dat", "1:2", "CFD, St 301 (Re 35)", "points pt 9 ps 2", "index 2"},
+              {"cfd_bounce_roughness.dat", "1:2", "reduced model, St 58 parameters", "lines dt 2 lw 2", "index 3"},
+              {"cfd_bounce_roughness.dat", "1:2", "reduced model, St 301 parameters", "lines dt 2 lw 2", "index 4"},
+              {"cfd_bounce_roughness.dat", "1:2", "the paper, St 58", "points pt 3 ps 2", "index 5"},
+              {"cfd_bounce_roughness.dat", "1:2", "CFD, St 58, sub-grid film below 2 wall cells", "points pt 11 ps 2",
+               "index 6"},
+              {"cfd_bounce_roughness.dat", "1:2", "CFD, St 58, free jump ([collision] jump = free)", "points pt 13 ps 2",
+               "index 7"},
+              {"", leg58, "Legendre et al. 2006, St 58", "lines dt 3 lw 1", ""},
+              {"", buf, "Legendre et al. 2006, St 301", "lines dt 3 lw 1", ""}};
+  return draw_figure(ctx, "cfd_bounce_roughness.dat", dat, "cfd_bounce_roughness.png", f,
+                     "eps(1 ms) against h_min: CFD at St 58 and St 301 (Re 162 and Re 35), the "
+                     "reduced model at the same parameters, Legendre's correlation and the "
+                     "paper's 0.5 at 0.302 um (Fig. 13); at 0.302 um also the CFD with a sub-grid "
+                     "film and with the free jump (neither the method here).");
+}
+
+}  // namespace
+
+CheckResult check_cfd_bounce_roughness(const CheckContext& ctx) {
+  const fs::path base = ctx.run_root("cfd-bounce-roughness");
+  const std::vector<double> sweep{3.02e-5, 1.2e-4, 4.8e-4, 1.92e-3, 7.7e-3};
+  const double h_re = 7.7e-3;  // the paper's Re comparison
+  // St 58 at 0.302 um once more with the film below kLubCells wall cells added
+  // (sub-grid lubrication, not the paper's method): how much of eps the
+  // unresolved film can account for.
+  const std::vector<ParameterSet> sets{{"St58", 7.8, 0.1, 62.7, 58, sweep, {kHminPaper}, kLubCells, {kHminPaper}},
+                                       {"St301_Re162", 15.635, 0.045665, 162, 301, sweep, {}, 0, {}},
+                                       {"St301_Re35", 72.369, 0.228, 35, 301, {h_re}, {}, 0, {}}};
+  std::vector<SetRuns> series;
+  for (const ParameterSet& p : sets) series.push_back(run_bounce_set(p, ctx.full, base / p.tag));
+  const SetRuns &s58 = series[0], &s162 = series[1], &s35 = series[2];
+
+  CheckResult res;
+  res.run_dir = base.string();
+  res.summary = std::string("Sphere (d = 0.3 cm) released from rest 0.6 cm above a wall (centre), rho_f 0.935, "
+                            "e_dc 0.97, axisymmetric; eps = V(t_c + 1 ms)/V(t_c-) against h_min (paper §5.3, "
+                            "Fig. 13). Grid: ") +
+                bounce_grid_text(ctx.full) +
+                "; each set's approach runs once and every h_min branches from it at a gap of 0.025 cm.";
+  add_contact_items(series, res);
+  add_re_st_items(s58, s162, s35, res);
+  add_eps_items(s58, s162, res);
+  add_trend_items(s58, s162, s35, sweep, h_re, res);
+  add_film_and_jump_items(s58, res);
   res.items.push_back({.name = "St 58: Legendre e_dc exp(-35/St*) at St* " + fmt_g(s58.st_star, 3),
                        .measured = kBounceEdc * std::exp(-kLegendreBeta / s58.st_star),
                        .note = "the correlation (eq 5.3), no h_min dependence"});
   res.notes.push_back(bounce_film_note());
-  if (!ctx.report_dir.empty()) {
-    std::string dat = "# bouncekit verify cfd-bounce-roughness: h_min [um], eps = V(t_c + 1 ms)/V(t_c-); blocks: CFD "
-                      "St 58, CFD St 301 Re 162, CFD St 301 Re 35, model St 58, model St 301, the paper's point, CFD St 58 "
-                      "with the sub-grid film, CFD St 58 with the free jump\n";
-    char buf[120];
-    for (const SetRuns& s : series) {
-      for (const BranchRun& b : s.runs) {
-        std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", b.h_min * 1e4, b.eps_1ms);
-        dat += buf;
-      }
-      dat += "\n\n";
-    }
-    for (const SetRuns* s : {&s58, &s162}) {
-      for (double lh = std::log(2e-5); lh <= std::log(1.2e-2); lh += 0.25) {
-        std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", std::exp(lh) * 1e4, s->eps_model(std::exp(lh)));
-        dat += buf;
-      }
-      dat += "\n\n";
-    }
-    std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", kHminPaper * 1e4, kEpsPaper);
-    dat += buf;
-    dat += "\n\n";
-    for (const auto* rs : {&s58.lub_runs, &s58.free_runs}) {
-      for (const BranchRun& b : *rs) {
-        std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", b.h_min * 1e4, b.eps_1ms);
-        dat += buf;
-      }
-      dat += "\n\n";
-    }
-    Figure f;
-    f.title = "Effective restitution against roughness (cf. paper Fig. 13)";
-    f.xlabel = "h_min [um]";
-    f.ylabel = "eps = V(t_c + 1 ms) / V(t_c-)";
-    f.logx = true;
-    f.key = "bottom right";
-    f.yrange = "[0.3:1]";
-    std::snprintf(buf, sizeof buf, "%.4g", kBounceEdc * std::exp(-kLegendreBeta / s58.st_star));
-    const std::string leg58 = buf;
-    std::snprintf(buf, sizeof buf, "%.4g", kBounceEdc * std::exp(-kLegendreBeta / s162.st_star));
-    f.series = {{"cfd_bounce_roughness.dat", "1:2", "CFD, St 58 (Re 63)", "linespoints lw 2 pt 7", "index 0"},
-                {"cfd_bounce_roughness.dat", "1:2", "CFD, St 301 (Re 162)", "linespoints lw 2 pt 5", "index 1"},
-                {"cfd_bounce_roughness.dat", "1:2", "CFD, St 301 (Re 35)", "points pt 9 ps 2", "index 2"},
-                {"cfd_bounce_roughness.dat", "1:2", "reduced model, St 58 parameters", "lines dt 2 lw 2", "index 3"},
-                {"cfd_bounce_roughness.dat", "1:2", "reduced model, St 301 parameters", "lines dt 2 lw 2", "index 4"},
-                {"cfd_bounce_roughness.dat", "1:2", "the paper, St 58", "points pt 3 ps 2", "index 5"},
-                {"cfd_bounce_roughness.dat", "1:2", "CFD, St 58, sub-grid film below 2 wall cells", "points pt 11 ps 2",
-                 "index 6"},
-                {"cfd_bounce_roughness.dat", "1:2", "CFD, St 58, free jump ([collision] jump = free)", "points pt 13 ps 2",
-                 "index 7"},
-                {"", leg58, "Legendre et al. 2006, St 58", "lines dt 3 lw 1", ""},
-                {"", buf, "Legendre et al. 2006, St 301", "lines dt 3 lw 1", ""}};
-    res.figures.push_back(draw_figure(ctx, "cfd_bounce_roughness.dat", dat, "cfd_bounce_roughness.png", f,
-                                      "eps(1 ms) against h_min: CFD at St 58 and St 301 (Re 162 and Re 35), the "
-                                      "reduced model at the same parameters, Legendre's correlation and the "
-                                      "paper's 0.5 at 0.302 um (Fig. 13); at 0.302 um also the CFD with a sub-grid "
-                                      "film and with the free jump (neither the method here)."));
-  }
+  if (!ctx.report_dir.empty()) res.figures.push_back(roughness_figure(ctx, series, s58, s162));
   return res;
 }
 

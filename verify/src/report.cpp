@@ -129,24 +129,9 @@ std::string now_utc() {
   return b;
 }
 
-}  // namespace
-
-Tally write_report(const ReportOptions& o) {
-  ensure_directory(o.out);
-  const fs::path figdir = o.out / "figures";
-  ensure_directory(figdir);
-  const auto t0 = std::chrono::steady_clock::now();
-
-  CheckContext ctx;
-  ctx.report_dir = o.out;
-  ctx.data_dir = default_data_dir();
-  ctx.jobs = o.jobs;
-  ctx.full = o.full;
-  const std::vector<CheckResult> results = run_checks(std::vector<std::string>{}, ctx);
-
-  std::vector<Section> secs;
-  const Tally tally = tally_results(results);
-  const bool all_pass = tally.ok();
+// The overview table and, before every check's own section, every miss with its reason.
+void add_overview(const std::vector<CheckResult>& results, const Tally& tally, const ReportOptions& o,
+                  std::vector<Section>& secs) {
   Section overview{"Summary", "", {"check", "what", "verdict", "met", "missed", "held", "time [s]"}, {}, {}, {}};
   for (const auto& r : results)
     overview.rows.push_back({r.name, r.title, r.pass() ? "PASS" : "FAIL", std::to_string(r.count(Verdict::met)),
@@ -171,6 +156,10 @@ Tally write_report(const ReportOptions& o) {
   secs.push_back(overview);
   if (!misses.rows.empty()) secs.push_back(misses);
 
+}
+
+// One section per check: every item with its kind, criterion, verdict and sources.
+void add_check_sections(const std::vector<CheckResult>& results, std::vector<Section>& secs) {
   for (const auto& r : results) {
     Section s{"Check `" + r.name + "`: " + r.title, r.summary,
               {"item", "kind", "measured", "expected", "criterion", "verdict", "tolerance source / note"}, {}, r.notes,
@@ -186,6 +175,138 @@ Tally write_report(const ReportOptions& o) {
     secs.push_back(s);
   }
 
+}
+
+// The film issue's figure: e/e_dry against St* for the Gondret cases, each
+// film model's CFD points with Legendre's correlation and its band, the
+// reduced model (eq 5.5, steel in oil, h_min 1e-4 a) and the EHD theory.
+Section film_section(const std::vector<CheckResult>& results, const reduced::SphereWallParams& base,
+                     const std::vector<Series>& theory, const fs::path& figdir, const ReportOptions& o) {
+  std::string dat = "# bouncekit report: e_out/e_dry against St* of the exp-gondret-* checks\n"
+                    "# blocks: none, lubrication, ehd (each: St*, e_out/e_dry)\n";
+  char buf[96];
+  for (const char* model : {"none", "lubrication", "ehd"}) {
+    for (const auto& r : results) {
+      if (!r.name.starts_with("exp-gondret-")) continue;
+      double St = NAN, e = NAN;
+      for (const auto& m : r.items) {
+        const std::string head = std::string(model) + ", d/h ";
+        if (!m.name.starts_with(head) || m.name.find(", d/h 16: ") == std::string::npos) continue;
+        if (m.name.ends_with("St* at V_inf (eq 5.2)")) St = m.measured;
+        if (m.name.ends_with("e_out / e_dry")) e = m.measured;
+      }
+      if (std::isfinite(St) && std::isfinite(e)) {
+        std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", St, e);
+        dat += buf;
+      }
+    }
+    dat += "\n\n";
+  }
+  reduced::SphereWallParams steel = base;
+  steel.h_min = 1e-4;
+  const auto model_rows = reduced::run_sweep(reduced::parse_range("5:2000:40log", "St"), {1e-4}, steel, o.jobs);
+  dat += "# the reduced model, eq 5.5, h_min 1e-4 a: St*, eps/e_dc\n";
+  for (const auto& row : model_rows) {
+    std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", row.bounce.St_star, row.bounce.eps_over_edc);
+    dat += buf;
+  }
+  write_file_atomic(figdir / "film_e_St.dat", dat);
+  Figure f;
+  f.png = figdir / "film_e_St.png";
+  f.title = "e/e_dry against St*: the Gondret cases with each film model, Legendre's correlation (+-its band)";
+  f.xlabel = "St* = (rho_p + rho_f/2) V_inf d / (9 mu)";
+  f.ylabel = "e / e_dry";
+  f.logx = true;
+  f.xrange = "[5:2000]";
+  f.yrange = "[0:1.05]";
+  f.key = "bottom right";
+  f.preamble = {"set datafile separator ','"};
+  f.series = {{"", "exp(-35/x)", "Legendre et al. 2006, exp(-35/St*)", "lines lw 2 lc rgb 'black'", ""},
+              {"", "exp(-35/x) + (x < 50 ? 0.15 : 0.1)", "its band (issue 24)", "lines lw 1 dt 2 lc rgb 'black'", ""},
+              {"", "exp(-35/x) - (x < 50 ? 0.15 : 0.1)", "", "lines lw 1 dt 2 lc rgb 'black'", ""},
+              {"film_e_St.dat", "1:2", "CFD, film none (the paper's method)", "points pt 4 ps 1.5", "index 0"},
+              {"film_e_St.dat", "1:2", "CFD, film lubrication (the default)", "points pt 7 ps 1.5", "index 1"},
+              {"film_e_St.dat", "1:2", "CFD, film ehd", "points pt 9 ps 1.5", "index 2"},
+              {"film_e_St.dat", "1:2", "reduced model (eq 5.5), h_min 1e-4 a", "lines lw 2 dt 3", "index 3"}};
+  for (const Series& th : theory) f.series.push_back(th);
+  const PlotResult pr = make_figure(f);
+  Section s{"The film issue: restitution against St*", "e_out/e_dry of the five Gondret et al. 2002 cases "
+            "(exp-gondret-*) with each film model on the quick grid (ehd with --full), beside Legendre's "
+            "correlation and its band, the reduced model and the EHD theory. e_out is the rebound speed once the gap "
+            "exceeds 0.1 a over V_inf: Gondret et al.'s e, the ratio of the velocities just outside the contact.",
+            {}, {}, {}, {}};
+  s.figures.push_back({fs::relative(f.png, o.out).string(), "e/e_dry against St*.", pr.made, pr.message});
+  return s;
+}
+
+// A single dimensional run, the analogue of the paper's Fig. 12.
+Section steel_oil_section(const fs::path& figdir, const ReportOptions& o) {
+  const fs::path case_file = fs::path(BOUNCEKIT_CASES_DIR) / "reduced-steel-oil.toml";
+  const reduced::DimensionalCase c = reduced::load_case(case_file);
+  const reduced::SphereWallParams p = c.nondimensional();
+  const reduced::SphereWallResult r = reduced::simulate(p);
+  const auto u = reduced::labels(c.units);
+  reduced::write_trajectory_csv(figdir / "trajectory_steel_oil.dat", r,
+                                "# case: verify/cases/reduced-steel-oil.toml\n# units: t [s], h [cm], U [cm/s]\n",
+                                c.time_scale(), c.radius(), c.terminal_velocity());
+  Figure f;
+  f.png = figdir / "trajectory_steel_oil.png";
+  f.title = "Steel sphere in oil, released 0.6 cm above the wall (cf. paper Fig. 12)";
+  f.xlabel = "t [s]";
+  f.ylabel = "gap h [cm]";
+  f.ylabel2 = "U [cm/s]";
+  f.multiplot_two_rows = true;
+  f.size = "900,800";
+  f.key = "top right";
+  f.series = {{"trajectory_steel_oil.dat", "1:2", "h(t)", "lines lw 2", ""},
+              {"trajectory_steel_oil.dat", "1:3", "U(t)", "lines lw 2", ""}};
+  f.panel_of = {0, 1};
+  const PlotResult pr = make_figure(f);
+  Section s{"Reduced model: one dimensional run", "Case file verify/cases/reduced-steel-oil.toml (d = 0.3 cm, "
+            "rho_p = 7.8, rho_f = 0.935, mu = 0.1 P, h_min = 1.2 um, e_dc = 0.97, released from rest).",
+            {"bounce", "V_inf [cm/s]", "V_impact [cm/s]", "eps", "St", "St*", "Re", "e_dt (1 ms)", "t_c [s]"},
+            {}, {}, {}};
+  int k = 0;
+  for (const auto& b : r.bounces)
+    s.rows.push_back({std::to_string(++k), num(b.V_inf * c.terminal_velocity()),
+                      num(b.V_impact * c.terminal_velocity()), num(b.eps), num(b.St), num(b.St_star),
+                      num(c.rho_f * b.V_inf * c.terminal_velocity() * c.d / c.mu), num(b.e_camera),
+                      num(b.t_contact * c.time_scale())});
+  s.bullets.push_back(std::string("velocities in ") + u.velocity +
+                      "; the model has Stokes drag only, so at this Re (~80) it overestimates the approach speed "
+                      "that the CFD (paper: Re 63, St 58) finds.");
+  s.figures.push_back({fs::relative(f.png, o.out).string(), "h(t) and U(t) of the reduced model.", pr.made, pr.message});
+  return s;
+}
+
+Section versions_section() {
+  Section versions{"Versions", "The code and the libraries it was built against.", {"component", "version"}, {}, {}, {}};
+  versions.rows.push_back({"bouncekit", version_string()});
+  for (const auto& [k, v] : library_versions()) versions.rows.push_back({k, v});
+  versions.rows.push_back({"gnuplot", gnuplot_version().value_or("not installed (figures are replaced by notes)")});
+  return versions;
+
+}
+
+}  // namespace
+
+Tally write_report(const ReportOptions& o) {
+  ensure_directory(o.out);
+  const fs::path figdir = o.out / "figures";
+  ensure_directory(figdir);
+  const auto t0 = std::chrono::steady_clock::now();
+
+  CheckContext ctx;
+  ctx.report_dir = o.out;
+  ctx.data_dir = default_data_dir();
+  ctx.jobs = o.jobs;
+  ctx.full = o.full;
+  const std::vector<CheckResult> results = run_checks(std::vector<std::string>{}, ctx);
+
+  std::vector<Section> secs;
+  const Tally tally = tally_results(results);
+  add_overview(results, tally, o, secs);
+  add_check_sections(results, secs);
   // The sweep behind Figs. 19/20/23: steel in oil (rho_p/rho_f = 7.8/0.935), e_dc = 0.97.
   reduced::SphereWallParams base;
   base.rho_ratio = 7.8 / 0.935;
@@ -206,67 +327,7 @@ Tally write_report(const ReportOptions& o) {
     reduced::write_ehd_curve_dat(figdir / name, eps, 5.0, 2000.0, o.full ? 100 : 16, o.jobs);
     theory.push_back({name, "1:2", title, "lines lw 3 lc rgb 'gray30' dt " + std::string(eps > 1e-5 ? "1" : "4"), ""});
   }
-  // The film issue's figure: e/e_dry against St* for the Gondret cases, each
-  // film model's CFD points with Legendre's correlation and its band, the
-  // reduced model (eq 5.5, steel in oil, h_min 1e-4 a) and the EHD theory.
-  {
-    std::string dat = "# bouncekit report: e_out/e_dry against St* of the exp-gondret-* checks\n"
-                      "# blocks: none, lubrication, ehd (each: St*, e_out/e_dry)\n";
-    char buf[96];
-    for (const char* model : {"none", "lubrication", "ehd"}) {
-      for (const auto& r : results) {
-        if (!r.name.starts_with("exp-gondret-")) continue;
-        double St = NAN, e = NAN;
-        for (const auto& m : r.items) {
-          const std::string head = std::string(model) + ", d/h ";
-          if (!m.name.starts_with(head) || m.name.find(", d/h 16: ") == std::string::npos) continue;
-          if (m.name.ends_with("St* at V_inf (eq 5.2)")) St = m.measured;
-          if (m.name.ends_with("e_out / e_dry")) e = m.measured;
-        }
-        if (std::isfinite(St) && std::isfinite(e)) {
-          std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", St, e);
-          dat += buf;
-        }
-      }
-      dat += "\n\n";
-    }
-    reduced::SphereWallParams steel = base;
-    steel.h_min = 1e-4;
-    const auto model_rows = reduced::run_sweep(reduced::parse_range("5:2000:40log", "St"), {1e-4}, steel, o.jobs);
-    dat += "# the reduced model, eq 5.5, h_min 1e-4 a: St*, eps/e_dc\n";
-    for (const auto& row : model_rows) {
-      std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", row.bounce.St_star, row.bounce.eps_over_edc);
-      dat += buf;
-    }
-    write_file_atomic(figdir / "film_e_St.dat", dat);
-    Figure f;
-    f.png = figdir / "film_e_St.png";
-    f.title = "e/e_dry against St*: the Gondret cases with each film model, Legendre's correlation (+-its band)";
-    f.xlabel = "St* = (rho_p + rho_f/2) V_inf d / (9 mu)";
-    f.ylabel = "e / e_dry";
-    f.logx = true;
-    f.xrange = "[5:2000]";
-    f.yrange = "[0:1.05]";
-    f.key = "bottom right";
-    f.preamble = {"set datafile separator ','"};
-    f.series = {{"", "exp(-35/x)", "Legendre et al. 2006, exp(-35/St*)", "lines lw 2 lc rgb 'black'", ""},
-                {"", "exp(-35/x) + (x < 50 ? 0.15 : 0.1)", "its band (issue 24)", "lines lw 1 dt 2 lc rgb 'black'", ""},
-                {"", "exp(-35/x) - (x < 50 ? 0.15 : 0.1)", "", "lines lw 1 dt 2 lc rgb 'black'", ""},
-                {"film_e_St.dat", "1:2", "CFD, film none (the paper's method)", "points pt 4 ps 1.5", "index 0"},
-                {"film_e_St.dat", "1:2", "CFD, film lubrication (the default)", "points pt 7 ps 1.5", "index 1"},
-                {"film_e_St.dat", "1:2", "CFD, film ehd", "points pt 9 ps 1.5", "index 2"},
-                {"film_e_St.dat", "1:2", "reduced model (eq 5.5), h_min 1e-4 a", "lines lw 2 dt 3", "index 3"}};
-    for (const Series& th : theory) f.series.push_back(th);
-    const PlotResult pr = make_figure(f);
-    Section s{"The film issue: restitution against St*", "e_out/e_dry of the five Gondret et al. 2002 cases "
-              "(exp-gondret-*) with each film model on the quick grid (ehd with --full), beside Legendre's "
-              "correlation and its band, the reduced model and the EHD theory. e_out is the rebound speed once the gap "
-              "exceeds 0.1 a over V_inf: Gondret et al.'s e, the ratio of the velocities just outside the contact.",
-              {}, {}, {}, {}};
-    s.figures.push_back({fs::relative(f.png, o.out).string(), "e/e_dry against St*.", pr.made, pr.message});
-    secs.push_back(s);
-  }
-
+  secs.push_back(film_section(results, base, theory, figdir, o));
   Section sweep{"Reduced-model sweep (St_t × h_min)",
                 "rho_p/rho_f = 8.342 (steel in oil, §5.3), e_dc = 0.97, added mass from the fit eq 5.4, h0 = 20a. " +
                     std::to_string(rows.size()) + " runs; the table is sweep.csv.",
@@ -274,58 +335,14 @@ Tally write_report(const ReportOptions& o) {
   for (const auto& f : sweep_figures(rows, base, figdir, "sweep", theory)) sweep.figures.push_back(to_ref(f, o.out));
   secs.push_back(sweep);
 
-  // A single dimensional run, the analogue of the paper's Fig. 12.
-  {
-    const fs::path case_file = fs::path(BOUNCEKIT_CASES_DIR) / "reduced-steel-oil.toml";
-    const reduced::DimensionalCase c = reduced::load_case(case_file);
-    const reduced::SphereWallParams p = c.nondimensional();
-    const reduced::SphereWallResult r = reduced::simulate(p);
-    const auto u = reduced::labels(c.units);
-    reduced::write_trajectory_csv(figdir / "trajectory_steel_oil.dat", r,
-                                  "# case: verify/cases/reduced-steel-oil.toml\n# units: t [s], h [cm], U [cm/s]\n",
-                                  c.time_scale(), c.radius(), c.terminal_velocity());
-    Figure f;
-    f.png = figdir / "trajectory_steel_oil.png";
-    f.title = "Steel sphere in oil, released 0.6 cm above the wall (cf. paper Fig. 12)";
-    f.xlabel = "t [s]";
-    f.ylabel = "gap h [cm]";
-    f.ylabel2 = "U [cm/s]";
-    f.multiplot_two_rows = true;
-    f.size = "900,800";
-    f.key = "top right";
-    f.series = {{"trajectory_steel_oil.dat", "1:2", "h(t)", "lines lw 2", ""},
-                {"trajectory_steel_oil.dat", "1:3", "U(t)", "lines lw 2", ""}};
-    f.panel_of = {0, 1};
-    const PlotResult pr = make_figure(f);
-    Section s{"Reduced model: one dimensional run", "Case file verify/cases/reduced-steel-oil.toml (d = 0.3 cm, "
-              "rho_p = 7.8, rho_f = 0.935, mu = 0.1 P, h_min = 1.2 um, e_dc = 0.97, released from rest).",
-              {"bounce", "V_inf [cm/s]", "V_impact [cm/s]", "eps", "St", "St*", "Re", "e_dt (1 ms)", "t_c [s]"},
-              {}, {}, {}};
-    int k = 0;
-    for (const auto& b : r.bounces)
-      s.rows.push_back({std::to_string(++k), num(b.V_inf * c.terminal_velocity()),
-                        num(b.V_impact * c.terminal_velocity()), num(b.eps), num(b.St), num(b.St_star),
-                        num(c.rho_f * b.V_inf * c.terminal_velocity() * c.d / c.mu), num(b.e_camera),
-                        num(b.t_contact * c.time_scale())});
-    s.bullets.push_back(std::string("velocities in ") + u.velocity +
-                        "; the model has Stokes drag only, so at this Re (~80) it overestimates the approach speed "
-                        "that the CFD (paper: Re 63, St 58) finds.");
-    s.figures.push_back({fs::relative(f.png, o.out).string(), "h(t) and U(t) of the reduced model.", pr.made, pr.message});
-    secs.push_back(s);
-  }
-
-  Section versions{"Versions", "The code and the libraries it was built against.", {"component", "version"}, {}, {}, {}};
-  versions.rows.push_back({"bouncekit", version_string()});
-  for (const auto& [k, v] : library_versions()) versions.rows.push_back({k, v});
-  versions.rows.push_back({"gnuplot", gnuplot_version().value_or("not installed (figures are replaced by notes)")});
-  secs.push_back(versions);
-
+  secs.push_back(steel_oil_section(figdir, o));
+  secs.push_back(versions_section());
   std::ostringstream md, html;
   render(secs, "bouncekit validation report", md, html);
   write_file_atomic(o.out / "index.md", md.str());
   write_file_atomic(o.out / "index.html", html.str());
 
-  nlohmann::json summary{{"code_version", version_string()}, {"generated", now_utc()}, {"all_pass", all_pass},
+  nlohmann::json summary{{"code_version", version_string()}, {"generated", now_utc()}, {"all_pass", tally.ok()},
                          {"full", o.full}, {"counts", tally.to_json()},
                          {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
   summary["checks"] = nlohmann::json::array();
