@@ -220,12 +220,7 @@ CheckResult check_cfd_dkt_uhlmann(const CheckContext& ctx) {
                        .expected = 1,
                        .compare = Compare::above,
                        .source = "Uhlmann 2005, Fig. 6: the discs kiss"});
-  res.items.push_back({.name = "smallest gap / h_min",
-                       .kind = Kind::invariant,
-                       .measured = r.min_gap / r.h_min,
-                       .expected = 0.99,
-                       .compare = Compare::above,
-                       .source = "the contact holds the gap at h_min: never below the catch window"});
+  add_contact_invariants(NAN, r.min_gap, r.h_min, res.items);
   res.items.push_back({.name = "time of the first contact [s]",
                        .measured = r.t_kiss,
                        .expected = kKissRef,

@@ -134,18 +134,7 @@ CheckResult check_cfd_dkt_glowinski(const CheckContext& ctx) {
                        .measured = impact_stokes(r),
                        .expected = kStRef,
                        .note = "judged in --full on the finest grid (h 0.0066): St falls as the mesh resolves the film"});
-  res.items.push_back({.name = "contact: |gap when caught - h_min| / h_min",
-                       .kind = Kind::invariant,
-                       .measured = std::abs(r.gap_c - r.h_min) / r.h_min,
-                       .expected = 0.01,
-                       .compare = Compare::below,
-                       .source = "contacts are registered only within 1% of h_min (the catch window, issue 4)"});
-  res.items.push_back({.name = "smallest gap / h_min",
-                       .kind = Kind::invariant,
-                       .measured = r.min_gap / r.h_min,
-                       .expected = 0.99,
-                       .compare = Compare::above,
-                       .source = "the contact holds the gap at h_min: never below the catch window"});
+  add_contact_invariants(r.gap_c, r.min_gap, r.h_min, res.items);
   res.items.push_back({.name = "time of the contact [s]",
                        .measured = r.t_c});
   res.items.push_back({.name = "end of the contact (N <= 0) [s]",

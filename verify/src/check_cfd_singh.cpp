@@ -98,18 +98,7 @@ CheckResult check_cfd_singh2003(const CheckContext& ctx) {
                        .tolerance = 0.10,
                        .compare = Compare::rel,
                        .source = "the paper's 'about 10' (§5.2); 10%: a value given to one figure as 'about'"});
-  res.items.push_back({.name = "contact: |gap when caught - h_min| / h_min",
-                       .kind = Kind::invariant,
-                       .measured = std::abs(r.gap_c - r.h_min) / r.h_min,
-                       .expected = 0.01,
-                       .compare = Compare::below,
-                       .source = "contacts are registered only within 1% of h_min (the catch window, issue 4)"});
-  res.items.push_back({.name = "smallest gap / h_min",
-                       .kind = Kind::invariant,
-                       .measured = r.min_gap / r.h_min,
-                       .expected = 0.99,
-                       .compare = Compare::above,
-                       .source = "the contact holds the gap at h_min: never below the catch window"});
+  add_contact_invariants(r.gap_c, r.min_gap, r.h_min, res.items);
   res.items.push_back({.name = "largest gap over the 0.3 s after the contact / h_min",
                        .kind = Kind::validation,
                        .measured = largest_gap_after_contact(r, kHold) / r.h_min,

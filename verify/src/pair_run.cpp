@@ -60,6 +60,22 @@ double peak_approach_stokes(const PairRun& r) {
   return r.rho_p * w * r.d / (9 * r.mu);
 }
 
+void add_contact_invariants(double gap_caught, double min_gap, double h_min, std::vector<Measurement>& items) {
+  if (!std::isnan(gap_caught))
+    items.push_back({.name = "contact: |gap when caught - h_min| / h_min",
+                     .kind = Kind::invariant,
+                     .measured = std::abs(gap_caught - h_min) / h_min,
+                     .expected = 0.01,
+                     .compare = Compare::below,
+                     .source = "contacts are registered only within 1% of h_min (the catch window, issue 4)"});
+  items.push_back({.name = "smallest gap / h_min",
+                   .kind = Kind::invariant,
+                   .measured = min_gap / h_min,
+                   .expected = 0.99,
+                   .compare = Compare::above,
+                   .source = "the contact holds the gap at h_min: never below the catch window"});
+}
+
 double largest_gap_after_contact(const PairRun& r, double window) {
   double g = 0;
   for (std::size_t k = 0; k < r.t.size(); ++k)

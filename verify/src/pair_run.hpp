@@ -27,6 +27,9 @@ double re_max(const PairRun& r, double before = INFINITY);  // rho_f max(|v1|, |
 double impact_stokes(const PairRun& r);                // rho_p w d / (9 mu), w the approach speed at the contact
 double peak_approach_stokes(const PairRun& r);         // the same at the fastest approach before it
 double largest_gap_after_contact(const PairRun& r, double window);  // over [t_c, t_c + window]
+// The contact's guards, invariants: caught within 1% of h_min (unless
+// gap_caught is NaN), and the smallest gap never below the catch window.
+void add_contact_invariants(double gap_caught, double min_gap, double h_min, std::vector<Measurement>& items);
 // max |v2(run) - v2(ref)| / max |v2(ref)| over ref's times before its contact: the grid or step dependence.
 double velocity_change_before_contact(const PairRun& run, const PairRun& ref);
 // max over both discs of |v(run, run_t0 + tau) - v(ref, ref_t0 + tau)| / max |v(ref)|, tau in
