@@ -11,6 +11,7 @@
 #include "bouncekit/error.hpp"
 #include "bouncekit/format.hpp"
 #include "bouncekit/number.hpp"
+#include "bouncekit/quadrature.hpp"
 #include "bouncekit/reduced/brenner.hpp"
 
 namespace bouncekit::cfd {
@@ -113,15 +114,6 @@ MaterialData find_material(const std::string& name, const std::string& where) {
   throw InputError(where + ": unknown material \"" + name + "\" (known: " + known + "; data/materials.csv)");
 }
 
-namespace {
-// 8-point Gauss-Legendre on [-1, 1].
-constexpr std::array<double, 8> kGaussX = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                                           -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                                           0.7966664774136267,  0.9602898564975363};
-constexpr std::array<double, 8> kGaussW = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                                           0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                                           0.2223810344533745, 0.1012285362903763};
-}  // namespace
 
 FilmTable::FilmTable(std::string key, double radius, std::vector<double> h, std::vector<double> lambda_grid)
     : key_(std::move(key)), a_(radius), h_(std::move(h)), lg_(std::move(lambda_grid)) {
@@ -146,9 +138,9 @@ double FilmTable::exact_integral(double h0, double h1) const {
   // int lambda dh = int lambda(e^x) e^x dx: smooth in x = ln h (lambda h ~ a near the wall).
   const double x0 = std::log(h0), x1 = std::log(h1), half = 0.5 * (x1 - x0), mid = 0.5 * (x1 + x0);
   double s = 0;
-  for (std::size_t q = 0; q < kGaussX.size(); ++q) {
-    const double h = std::exp(mid + half * kGaussX[q]);
-    s += kGaussW[q] * lambda_exact(h) * h;
+  for (std::size_t q = 0; q < kGauss8X.size(); ++q) {
+    const double h = std::exp(mid + half * kGauss8X[q]);
+    s += kGauss8W[q] * lambda_exact(h) * h;
   }
   return s * half;
 }

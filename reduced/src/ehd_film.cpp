@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bouncekit/error.hpp"
+#include "bouncekit/quadrature.hpp"
 #include "bouncekit/reduced/cvode.hpp"
 #include "bouncekit/reduced/ehd.hpp"
 #include "ehd_system.hpp"
@@ -34,15 +35,6 @@ void EhdFilm::start(double X, double Xdot) {
   started_ = true;
 }
 
-namespace {
-// 8-point Gauss-Legendre on [-1, 1].
-constexpr std::array<double, 8> kX = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                                      -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                                      0.7966664774136267,  0.9602898564975363};
-constexpr std::array<double, 8> kW = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                                      0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                                      0.2223810344533745, 0.1012285362903763};
-}  // namespace
 
 EhdFilm::Step EhdFilm::advance(double X1, double dT) const {
   if (!started_) throw NumericalError("EHD film: advance before start");
@@ -58,9 +50,9 @@ EhdFilm::Step EhdFilm::advance(double X1, double dT) const {
   if (X1 != X_) {
     if (!(X1 > 0)) throw NumericalError("EHD film: the rigid gap reached 0");
     const double l0 = std::log(X_), l1 = std::log(X1), half = 0.5 * (l1 - l0), mid = 0.5 * (l0 + l1);
-    for (std::size_t q = 0; q < kX.size(); ++q) {
-      const double x = std::exp(mid + half * kX[q]);
-      out.rigid_impulse += kW[q] * op_->rigid_force(x, 1.0) * x;
+    for (std::size_t q = 0; q < kGauss8X.size(); ++q) {
+      const double x = std::exp(mid + half * kGauss8X[q]);
+      out.rigid_impulse += kGauss8W[q] * op_->rigid_force(x, 1.0) * x;
     }
     out.rigid_impulse *= half;
   }
