@@ -108,6 +108,24 @@ std::size_t grid_size(const Campaign& c, const fs::path& file) {
   return n;
 }
 
+// Each axis value with the other axes at their first values, given to
+// `check`: what a parameter refuses is named by its axis.
+template <class Check>
+void check_each_axis_value(const Campaign& c, const Check& check) {
+  std::vector<Value> first;
+  for (const Axis& a : c.axes) first.push_back(a.values.front());
+  for (std::size_t i = 0; i < c.axes.size(); ++i)
+    for (const Value& v : c.axes[i].values) {
+      std::vector<Value> pt = first;
+      pt[i] = v;
+      try {
+        check(pt);
+      } catch (const InputError& e) {
+        throw InputError(c.axes[i].where + ": axis '" + c.axes[i].name + "' = " + v.str() + ": " + e.what());
+      }
+    }
+}
+
 void read_reduced(Campaign& c, TomlReader& root) {
   auto t = root.optional_table("reduced");
   reduced::SphereWallParams& p = c.base;
@@ -139,34 +157,8 @@ void read_reduced(Campaign& c, TomlReader& root) {
                        "h0, added_mass, bounces, rtol)");
     if (t && t->has(a.name)) throw InputError(a.where + ": '" + a.name + "' is both an axis and in [reduced]");
   }
-  // Each value against the others' first values: what a parameter refuses, named by its axis.
-  std::vector<Value> first;
-  for (const Axis& a : c.axes) first.push_back(a.values.front());
-  for (std::size_t i = 0; i < c.axes.size(); ++i)
-    for (const Value& v : c.axes[i].values) {
-      std::vector<Value> pt = first;
-      pt[i] = v;
-      try {
-        c.reduced_params(pt).validate();
-      } catch (const InputError& e) {
-        throw InputError(c.axes[i].where + ": axis '" + c.axes[i].name + "' = " + v.str() + ": " + e.what());
-      }
-    }
+  check_each_axis_value(c, [&](const std::vector<Value>& pt) { c.reduced_params(pt).validate(); });
 }
-
-// A temporary folder for the derived cases that are only checked, removed on leaving.
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    std::string t = (fs::temp_directory_path() / "bouncekit-campaign-XXXXXX").string();
-    if (!mkdtemp(t.data())) throw IoError("cannot create a temporary folder under " + fs::temp_directory_path().string());
-    path = t;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 void check_case(const fs::path& file, const std::string& context) {
   try {
@@ -195,26 +187,11 @@ void read_cfd(Campaign& c, TomlReader& cam) {
     throw InputError(context + e.what());
   }
   check_case(c.case_file, context);
-  ScratchDir scratch;
-  const fs::path probe = scratch.path / "case.toml";
-  std::vector<Value> first;
-  for (const Axis& a : c.axes) first.push_back(a.values.front());
-  for (std::size_t i = 0; i < c.axes.size(); ++i)
-    for (const Value& v : c.axes[i].values) {
-      std::vector<Value> pt = first;
-      pt[i] = v;
-      std::ostringstream text;
-      text << c.cfd_case(pt) << "\n";
-      std::ofstream(probe) << text.str();
-      try {
-        (void)cfd::load_case(probe);
-      } catch (const InputError& e) {
-        std::string msg = e.what();
-        for (auto at = msg.find(probe.string()); at != std::string::npos; at = msg.find(probe.string()))
-          msg.replace(at, probe.string().size(), "(the derived case)");
-        throw InputError(c.axes[i].where + ": axis '" + c.axes[i].name + "' = " + v.str() + ": " + msg);
-      }
-    }
+  check_each_axis_value(c, [&](const std::vector<Value>& pt) {
+    std::ostringstream text;
+    text << c.cfd_case(pt) << "\n";
+    (void)cfd::load_case_text(text.str(), "(the derived case)");
+  });
 }
 
 }  // namespace
